@@ -13,8 +13,14 @@
 //! and likewise for y/v (`…:1`, `…_1`, `y-…`) and z/w (`…:2`, `…_2`, `z-…`). This covers plain
 //! `x,y,z,u,v,w`, OpenFOAM sets (`x,y,z,U_0,U_1,U_2`), Fluent exports (`nodenumber,
 //! x-coordinate, …, x-velocity, …`, also with `cellnumber`) and ParaView (`Points:0`, `U:0`).
-//! Other columns are ignored. Rows whose numbers include NaN (ParaView's invalid points) are
-//! skipped and counted; any other unreadable number is an error naming its line and column.
+//! Other columns are ignored.
+//!
+//! Every row must give finite numbers for the six columns. A NaN (ParaView writes them for
+//! invalid points, e.g. probes outside the mesh) or an infinity is an error naming its line and
+//! column, like any other unreadable number: dropping such rows silently would turn the holes
+//! they leave into free stream without a word. Filter them out before exporting (ParaView's
+//! `Threshold` or `Clip`) when the rest of the file is wanted. A last line cut short (no newline
+//! at the end of the file, too few fields or a broken number) is reported as truncated.
 
 use crate::dataset::{Dataset, Loaded, SourceInfo};
 use crate::error::{ImportError, Location, Result};
@@ -107,7 +113,15 @@ pub fn parse_csv(path: &Path, text: &str) -> Result<Loaded> {
     let mut last_candidate: Option<(usize, String, usize)> = None;
     let mut points = Vec::new();
     let mut values = Vec::new();
-    let mut skipped = 0usize;
+    // A last line without its newline may be where the file was cut off.
+    let cut_line = if text.is_empty() || text.ends_with('\n') { None } else { Some(text.lines().count()) };
+    let bad_row = |line: usize, message: String| {
+        if Some(line) == cut_line {
+            ImportError::truncated(path, Location::Line(line), format!("the file ends in line {line}, which has no newline: {message}"))
+        } else {
+            ImportError::parse(path, Location::Line(line), message)
+        }
+    };
     for (i, raw) in text.lines().enumerate() {
         let line = i + 1;
         let trimmed = raw.trim();
@@ -143,27 +157,32 @@ pub fn parse_csv(path: &Path, text: &str) -> Result<Loaded> {
             continue;
         }
         let mut v = [0.0f64; 6];
-        let mut nan = false;
         for (k, &c) in cols.iter().enumerate() {
-            let f = fields.get(c).ok_or_else(|| {
-                ImportError::parse(
+            let f = fields
+                .get(c)
+                .ok_or_else(|| bad_row(line, format!("{} fields, but column '{}' is field {}", fields.len(), COLUMNS[k], c + 1)))?;
+            let x: f64 =
+                f.parse().map_err(|_| bad_row(line, format!("column '{}' (field {}): '{f}' is not a number", COLUMNS[k], c + 1)))?;
+            if x.is_nan() {
+                return Err(ImportError::parse(
                     path,
                     Location::Line(line),
-                    format!("{} fields, but column '{}' is field {}", fields.len(), COLUMNS[k], c + 1),
-                )
-            })?;
-            let x: f64 = f
-                .parse()
-                .map_err(|_| ImportError::parse(path, Location::Line(line), format!("column '{}': '{f}' is not a number", COLUMNS[k])))?;
-            nan |= x.is_nan();
+                    format!(
+                        "column '{}' (field {}) is NaN: rows with NaN values (invalid points) are not data; \
+                         remove them from the file",
+                        COLUMNS[k],
+                        c + 1
+                    ),
+                ));
+            }
             if x.is_infinite() {
-                return Err(ImportError::parse(path, Location::Line(line), format!("column '{}' is infinite", COLUMNS[k])));
+                return Err(ImportError::parse(
+                    path,
+                    Location::Line(line),
+                    format!("column '{}' (field {}) is infinite", COLUMNS[k], c + 1),
+                ));
             }
             v[k] = x;
-        }
-        if nan {
-            skipped += 1;
-            continue;
         }
         points.push(Vec3::new(v[0], v[1], v[2]));
         values.push(Vec3::new(v[3], v[4], v[5]));
@@ -183,10 +202,9 @@ pub fn parse_csv(path: &Path, text: &str) -> Result<Loaded> {
     if points.is_empty() {
         return Err(ImportError::invalid(path, "the header is followed by no data rows"));
     }
-    let format = if skipped > 0 { format!("CSV point cloud ({skipped} rows with NaN skipped)") } else { "CSV point cloud".into() };
     Ok(Loaded {
         dataset: Dataset::Cloud { points, values },
-        info: SourceInfo { path: path.into(), format, field: "u,v,w".into(), time: None },
+        info: SourceInfo { path: path.into(), format: "CSV point cloud".into(), field: "u,v,w".into(), time: None },
     })
 }
 
@@ -220,8 +238,6 @@ mod tests {
         ] {
             assert_eq!(first(&parse(text).unwrap()), want, "{text}");
         }
-        let l = parse("x,y,z,u,v,w\n1,2,3,4,5,6\nnan,0,0,1,1,1\n").unwrap();
-        assert!(l.info.format.contains("1 rows with NaN skipped"));
     }
 
     #[test]
@@ -234,5 +250,27 @@ mod tests {
         assert!(e.contains("no header"), "{e}");
         assert!(parse("x,y,z,u,v,w\n").is_err());
         assert!(parse("x,y,z,u,v,w\n1,2,3\n").unwrap_err().to_string().contains("line 2"));
+    }
+
+    #[test]
+    fn nan_rows_are_errors_naming_line_and_column() {
+        // Once skipped and counted; now an error at the first NaN.
+        let e = parse("x,y,z,u,v,w\n1,2,3,4,5,6\nnan,0,0,1,1,1\n").unwrap_err().to_string();
+        assert!(e.contains("cloud.csv") && e.contains("line 3") && e.contains("column 'x' (field 1) is NaN"), "{e}");
+        let e = parse("x,y,z,u,v,w\n0,0,0,1,NaN,1\n1,1,1,nan,nan,nan\n").unwrap_err().to_string();
+        assert!(e.contains("line 2") && e.contains("column 'v' (field 5) is NaN"), "{e}");
+        let e = parse("x,y,z,u,v,w\n0,0,0,1,inf,1\n").unwrap_err().to_string();
+        assert!(e.contains("line 2") && e.contains("column 'v' (field 5) is infinite"), "{e}");
+    }
+
+    #[test]
+    fn a_last_line_cut_short_is_truncated() {
+        let e = parse("x,y,z,u,v,w\n1,2,3,4,5,6\n1,2,3,4").unwrap_err().to_string();
+        assert!(e.contains("line 3") && e.contains("truncated") && e.contains("column 'v' is field 5"), "{e}");
+        let e = parse("x,y,z,u,v,w\n1,2,3,4,5,6\n1,2,3,4,5,6e").unwrap_err().to_string();
+        assert!(e.contains("line 3") && e.contains("truncated") && e.contains("'6e'"), "{e}");
+        // The same short row followed by a newline is a short row, not a truncation.
+        let e = parse("x,y,z,u,v,w\n1,2,3,4\n").unwrap_err().to_string();
+        assert!(e.contains("line 2") && !e.contains("truncated"), "{e}");
     }
 }

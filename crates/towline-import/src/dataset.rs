@@ -75,11 +75,13 @@ pub enum Dataset {
 }
 
 impl Dataset {
-    /// Checks that the sizes agree and the values are finite; says what is wrong.
+    /// Checks that the sizes agree, the values are finite and the data span a volume (see
+    /// [`crate::coverage`]); says what is wrong.
     pub fn check(&self) -> Result<(), String> {
         let values = match self {
             Dataset::Mesh { mesh, at, values, boundary } => {
                 mesh.validate()?;
+                crate::coverage::check_volume(&mesh.points, "mesh")?;
                 if let Some(b) = boundary {
                     if b.len() != mesh.n_faces() {
                         return Err(format!("{} boundary entries for {} faces", b.len(), mesh.n_faces()));
@@ -134,6 +136,7 @@ impl Dataset {
                 if let Some(i) = points.iter().position(|p| !p.iter().all(|c| c.is_finite())) {
                     return Err(format!("point {i} has a non-finite coordinate"));
                 }
+                crate::coverage::check_volume(points, "point cloud")?;
                 values
             }
         };

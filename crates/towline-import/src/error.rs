@@ -108,6 +108,12 @@ impl ImportError {
         ImportError::Unsupported { path: path.to_path_buf(), at, message: message.into() }
     }
 
+    /// A file that ends before its data do, found at `at` in `path`: a parse error whose message
+    /// starts with "truncated: ".
+    pub fn truncated(path: &Path, at: Location, message: impl Into<String>) -> Self {
+        ImportError::Parse { path: path.to_path_buf(), at, message: format!("truncated: {}", message.into()) }
+    }
+
     /// Inconsistent or unusable data in `path`.
     pub fn invalid(path: &Path, message: impl Into<String>) -> Self {
         ImportError::Invalid { path: path.to_path_buf(), message: message.into() }

@@ -217,8 +217,8 @@ impl ImportedField {
     /// prepares it for sampling.
     pub fn from_loaded(loaded: Loaded, options: &ImportOptions, fallback: Arc<dyn BodyField>) -> Result<Self> {
         let Loaded { dataset, info } = loaded;
-        dataset.check().map_err(|m| ImportError::invalid(&info.path, m))?;
         options.frame.validate()?;
+        dataset.check().map_err(|m| ImportError::invalid(&info.path, m))?;
         let c = &options.cloud;
         if !(c.reach.is_finite() && c.reach > 0.0) || c.neighbours < 3 {
             return Err(ImportError::Interpolation(format!(

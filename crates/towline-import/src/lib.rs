@@ -26,12 +26,14 @@
 //! - [`mesh`]: the face-based polyhedral mesh every unstructured source becomes, its OpenFOAM
 //!   geometry and point location;
 //! - [`interp`]: the interpolation schemes;
+//! - [`coverage`]: the check that data span a volume at all;
 //! - [`frame`]: how a file's axes, origin, units and velocity reference map to the body frame;
 //! - [`field`]: [`ImportedField`] itself;
 //! - [`lagrange`]: the paper's Lagrange interpolation along the cable, and [`along_cable`], the
 //!   flow-field adapter that couples a field to the cable that way.
 
 pub mod along_cable;
+pub mod coverage;
 pub mod csv;
 pub mod dataset;
 pub mod error;

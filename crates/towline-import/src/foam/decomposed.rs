@@ -52,7 +52,12 @@ pub fn merge_processors(case: &Path, parts: &[ProcessorPart]) -> Result<Merged> 
                 let nb = patch
                     .neighb_proc
                     .ok_or_else(|| ImportError::invalid(&p.mesh.dir, format!("processor patch '{}' has no neighbProcNo", patch.name)))?;
-                proc_patches.insert((p.proc, nb), (i, patch.start_face, patch.n_faces));
+                if proc_patches.insert((p.proc, nb), (i, patch.start_face, patch.n_faces)).is_some() {
+                    return Err(ImportError::invalid(
+                        &p.mesh.dir.join("boundary"),
+                        format!("processor patch '{}' is a second patch to processor{nb}", patch.name),
+                    ));
+                }
             }
         }
     }

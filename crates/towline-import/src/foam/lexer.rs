@@ -7,12 +7,22 @@
 //!   labels, scalars and vectors. Sizes come from the header's `arch` entry
 //!   (`"LSB;label=32;scalar=64"` by default: little-endian, 32-bit labels, 64-bit scalars).
 //!
-//! Errors give the file and line (for text) or byte offset (inside binary blocks).
+//! Errors give the file and line (for text) or byte offset (inside binary blocks). A file that
+//! ends early is reported as truncated, with where it ends and, inside a list, how many of the
+//! entries its size announced were there (`truncated: list of 100 entries ends after 40`).
+//! Sizes are checked against the data before anything is allocated for them; a uniform list
+//! `N{e}`, whose data are one element, may hold at most [`MAX_UNIFORM`] entries.
 
 use crate::error::{ImportError, Location, Result};
 use std::collections::HashMap;
 use std::path::Path;
 use towline_core::Vec3;
+
+/// The most entries a uniform list `N{e}` may expand to (2²⁰): its data are one element, so its
+/// size cannot be checked against the file, and expanding a mistyped size would claim memory
+/// for nothing. OpenFOAM writes such lists only for short lists of equal entries (a one-cell
+/// mesh's `owner`, `6{0}`); uniform fields it writes as `uniform (x y z)`, which has no size.
+pub const MAX_UNIFORM: usize = 1 << 20;
 
 /// One token of an OpenFOAM file.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -45,6 +55,16 @@ impl Header {
     pub fn class(&self) -> &str {
         self.entries.get("class").map(String::as_str).unwrap_or("")
     }
+
+    /// A count from the `note` entry, which OpenFOAM writes into `owner` and `neighbour` as
+    /// `"nPoints:27 nCells:8 nFaces:36 nInternalFaces:12"`: the value of `key` (e.g. `nCells`),
+    /// `None` when the note does not give it as a number.
+    pub fn note_count(&self, key: &str) -> Option<usize> {
+        let note = self.entries.get("note")?;
+        note.split(|c: char| c.is_whitespace() || c == '"')
+            .find_map(|part| part.strip_prefix(key).and_then(|v| v.strip_prefix(':')))
+            .and_then(|v| v.parse().ok())
+    }
 }
 
 /// A cursor over one OpenFOAM file's bytes.
@@ -70,6 +90,34 @@ impl<'a> FoamReader<'a> {
     /// An error at the current line.
     pub fn error(&self, message: impl Into<String>) -> ImportError {
         ImportError::parse(self.path, Location::Line(self.line), message)
+    }
+
+    /// Whether the whole file has been read.
+    pub fn at_end(&self) -> bool {
+        self.pos >= self.bytes.len()
+    }
+
+    /// A truncated file: the end came where `what` was expected.
+    fn truncated(&self, what: &str) -> ImportError {
+        ImportError::truncated(self.path, Location::Line(self.line), format!("the file ends at line {}, expected {what}", self.line))
+    }
+
+    /// A list that the end of the file cut short after `got` entries; `n` is its announced size.
+    fn truncated_list(&self, what: &str, n: Option<usize>, got: usize) -> ImportError {
+        let message = match n {
+            Some(n) => format!("{what}: list of {n} entries ends after {got} (the file ends at line {})", self.line),
+            None => format!("{what}: the list ends after {got} entries without its ')' (the file ends at line {})", self.line),
+        };
+        ImportError::truncated(self.path, Location::Line(self.line), message)
+    }
+
+    /// `err`, or when it came from the end of the file, a truncated-list error.
+    fn in_list(&self, err: ImportError, what: &str, n: Option<usize>, got: usize) -> ImportError {
+        if self.at_end() {
+            self.truncated_list(what, n, got)
+        } else {
+            err
+        }
     }
 
     fn skip_space(&mut self) {
@@ -156,7 +204,7 @@ impl<'a> FoamReader<'a> {
 
     /// The next token, which must exist.
     pub fn expect_token(&mut self, what: &str) -> Result<Token<'a>> {
-        self.next_token()?.ok_or_else(|| self.error(format!("unexpected end of file, expected {what}")))
+        self.next_token()?.ok_or_else(|| self.truncated(what))
     }
 
     /// Consumes the punctuation `c` or fails.
@@ -327,10 +375,14 @@ impl<'a> FoamReader<'a> {
                         self.pos += 1;
                         Ok((Some(n), ListForm::Ascii))
                     }
+                    Some(b'{') if n > MAX_UNIFORM => {
+                        Err(self.error(format!("{what}: uniform list of {n} entries is beyond the supported {MAX_UNIFORM}")))
+                    }
                     Some(b'{') => {
                         self.pos += 1;
                         Ok((Some(n), ListForm::Uniform))
                     }
+                    None => Err(self.truncated(&format!("'(' or '{{' after the size {n} of {what}"))),
                     _ => Err(self.error(format!("expected '(' or '{{' after the size {n} of {what}"))),
                 }
             }
@@ -342,15 +394,25 @@ impl<'a> FoamReader<'a> {
     fn binary_block(&mut self, n: usize, size: usize, what: &str) -> Result<&'a [u8]> {
         let len = n.checked_mul(size).ok_or_else(|| self.error(format!("{what}: size {n} overflows")))?;
         let start = self.pos;
-        if self.bytes.len() - start < len {
-            return Err(ImportError::parse(
+        let Some(block) = self.bytes.get(start..start + len) else {
+            let left = self.bytes.len() - start;
+            return Err(ImportError::truncated(
                 self.path,
                 Location::Byte(start),
-                format!("{what}: binary list of {n} elements needs {len} bytes, the file has {} left", self.bytes.len() - start),
+                format!(
+                    "{what}: binary list of {n} entries needs {len} bytes, the file has {left} left: list of {n} entries ends after {}",
+                    left / size.max(1)
+                ),
+            ));
+        };
+        self.pos += len;
+        if self.bytes.get(self.pos).is_none() {
+            return Err(ImportError::truncated(
+                self.path,
+                Location::Byte(self.pos),
+                format!("{what}: the file ends after the {n} binary entries, without the list's ')'"),
             ));
         }
-        let block = &self.bytes[start..start + len];
-        self.pos += len;
         if self.bytes.get(self.pos) != Some(&b')') {
             return Err(ImportError::parse(
                 self.path,
@@ -389,10 +451,11 @@ impl<'a> FoamReader<'a> {
             _ => {
                 let mut out = Vec::with_capacity(n.unwrap_or(0).min(self.bytes.len() - self.pos));
                 loop {
-                    match self.expect_token(&format!("a label or ')' in {what}"))? {
-                        Token::Punct(b')') => break,
-                        Token::Word(w) => out.push(self.label(w, what)?),
-                        t => return Err(self.error(format!("expected a label in {what}, found {}", show(&t)))),
+                    match self.next_token()? {
+                        None => return Err(self.truncated_list(what, n, out.len())),
+                        Some(Token::Punct(b')')) => break,
+                        Some(Token::Word(w)) => out.push(self.label(w, what)?),
+                        Some(t) => return Err(self.error(format!("expected a label in {what}, found {}", show(&t)))),
                     }
                 }
                 check_count(self, n, out.len(), what)?;
@@ -436,13 +499,15 @@ impl<'a> FoamReader<'a> {
                 let mut out = Vec::with_capacity(n.unwrap_or(0).min(self.bytes.len() - self.pos));
                 loop {
                     let save = (self.pos, self.line);
-                    match self.expect_token(&format!("a vector or ')' in {what}"))? {
-                        Token::Punct(b')') => break,
-                        Token::Punct(b'(') => {
+                    match self.next_token()? {
+                        None => return Err(self.truncated_list(what, n, out.len())),
+                        Some(Token::Punct(b')')) => break,
+                        Some(Token::Punct(b'(')) => {
                             (self.pos, self.line) = save;
-                            out.push(self.read_vector(what)?);
+                            let v = self.read_vector(what).map_err(|e| self.in_list(e, what, n, out.len()))?;
+                            out.push(v);
                         }
-                        t => return Err(self.error(format!("expected a vector '(x y z)' in {what}, found {}", show(&t)))),
+                        Some(t) => return Err(self.error(format!("expected a vector '(x y z)' in {what}, found {}", show(&t)))),
                     }
                 }
                 check_count(self, n, out.len(), what)?;
@@ -459,6 +524,13 @@ impl<'a> FoamReader<'a> {
         if form == ListForm::Uniform {
             let f = self.read_label_list(what)?;
             self.expect_punct(b'}', &format!("closing the uniform {what}"))?;
+            if n.unwrap_or(0).saturating_mul(f.len()) > MAX_UNIFORM {
+                return Err(self.error(format!(
+                    "{what}: a uniform list of {} faces of {} points is beyond the supported {MAX_UNIFORM} labels",
+                    n.unwrap_or(0),
+                    f.len()
+                )));
+            }
             for _ in 0..n.unwrap_or(0) {
                 labels.extend_from_slice(&f);
                 offsets.push(labels.len());
@@ -467,11 +539,12 @@ impl<'a> FoamReader<'a> {
         }
         loop {
             let save = (self.pos, self.line);
-            match self.expect_token(&format!("a face or ')' in {what}"))? {
-                Token::Punct(b')') => break,
-                _ => {
+            match self.next_token()? {
+                None => return Err(self.truncated_list(what, n, offsets.len() - 1)),
+                Some(Token::Punct(b')')) => break,
+                Some(_) => {
                     (self.pos, self.line) = save;
-                    let f = self.read_label_list(what)?;
+                    let f = self.read_label_list(what).map_err(|e| self.in_list(e, what, n, offsets.len() - 1))?;
                     labels.extend_from_slice(&f);
                     offsets.push(labels.len());
                 }
@@ -494,15 +567,12 @@ impl<'a> FoamReader<'a> {
             last = o;
             out.push(o as usize);
         }
+        let last = out.last().copied().unwrap_or(0);
         if out.is_empty() {
             out.push(0);
         }
-        if *out.last().unwrap() != labels.len() {
-            return Err(self.error(format!(
-                "{what}: the last face offset {} is not the label count {}",
-                out.last().unwrap(),
-                labels.len()
-            )));
+        if last != labels.len() {
+            return Err(self.error(format!("{what}: the last face offset {last} is not the label count {}", labels.len())));
         }
         Ok((out, labels))
     }
@@ -605,5 +675,34 @@ mod tests {
         r.read_header().unwrap();
         let e = r.read_label_list("owner").unwrap_err().to_string();
         assert!(e.contains("byte") && e.contains("needs 12 bytes"), "{e}");
+        assert!(e.contains("truncated") && e.contains("list of 3 entries ends after 1"), "{e}");
+    }
+
+    #[test]
+    fn lists_cut_short_are_truncated() {
+        let mut text = b"100\n(\n".to_vec();
+        for i in 0..40 {
+            text.extend_from_slice(format!("{i}\n").as_bytes());
+        }
+        let e = reader(&text).read_label_list("owner").unwrap_err().to_string();
+        assert!(e.contains("truncated: owner: list of 100 entries ends after 40") && e.contains("line 43"), "{e}");
+        let e = reader(b"3\n(\n(1 2 3)\n(4 5").read_vector_list("points").unwrap_err().to_string();
+        assert!(e.contains("truncated: points: list of 3 entries ends after 1"), "{e}");
+        let e = reader(b"2\n(\n3(0 1 2)\n4(0 1").read_face_list("faces").unwrap_err().to_string();
+        assert!(e.contains("truncated: faces: list of 2 entries ends after 1"), "{e}");
+        let e = reader(b"(1 2").read_label_list("owner").unwrap_err().to_string();
+        assert!(e.contains("truncated: owner: the list ends after 2 entries without its ')'"), "{e}");
+        let e = reader(b"FoamFile { format").read_header().unwrap_err().to_string();
+        assert!(e.contains("truncated: the file ends at line 1"), "{e}");
+        // Sizes beyond what a uniform list may expand to are refused before allocating.
+        let e = reader(b"999999999{0}").read_label_list("owner").unwrap_err().to_string();
+        assert!(e.contains("uniform list of 999999999 entries"), "{e}");
+        // Binary data cut short before the closing ')'.
+        let mut text = b"FoamFile { format binary; }\n1(".to_vec();
+        text.extend_from_slice(&7i32.to_le_bytes());
+        let mut r = reader(&text);
+        r.read_header().unwrap();
+        let e = r.read_label_list("owner").unwrap_err().to_string();
+        assert!(e.contains("truncated") && e.contains("without the list's ')'"), "{e}");
     }
 }

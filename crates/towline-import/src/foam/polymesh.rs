@@ -5,8 +5,9 @@
 //! `myProcNo`/`neighbProcNo`). ASCII and binary files are both read; gzipped files are not.
 
 use super::lexer::{show, FoamReader, Token};
+use super::topology;
 use crate::error::{ImportError, Location, Result};
-use crate::mesh::{PolyMesh, NO_CELL};
+use crate::mesh::PolyMesh;
 use std::path::{Path, PathBuf};
 
 /// One boundary patch.
@@ -60,11 +61,8 @@ pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
     }
 }
 
-fn to_index(path: &Path, v: i64, what: &str) -> Result<u32> {
-    u32::try_from(v).map_err(|_| ImportError::parse(path, Location::Key(what.into()), format!("label {v} is negative or too large")))
-}
-
-/// Reads the polyMesh in `dir` (e.g. `case/constant/polyMesh`).
+/// Reads the polyMesh in `dir` (e.g. `case/constant/polyMesh`). The files are checked against
+/// each other as [`super::topology`] describes.
 pub fn read_polymesh(dir: &Path) -> Result<FoamMesh> {
     let points_path = dir.join("points");
     let bytes = read_bytes(&points_path)?;
@@ -79,7 +77,7 @@ pub fn read_polymesh(dir: &Path) -> Result<FoamMesh> {
     r.read_header()?;
     let (face_offsets, labels) =
         if r.header.class() == "faceCompactList" { r.read_face_compact_list("faces")? } else { r.read_face_list("faces")? };
-    let face_points = labels.iter().map(|&l| to_index(&faces_path, l, "faces")).collect::<Result<Vec<u32>>>()?;
+    let face_points = topology::face_points(&faces_path, &face_offsets, &labels, points.len())?;
     let n_faces = face_offsets.len() - 1;
 
     let owner_path = dir.join("owner");
@@ -87,38 +85,22 @@ pub fn read_polymesh(dir: &Path) -> Result<FoamMesh> {
     let mut r = FoamReader::new(&owner_path, &bytes);
     r.read_header()?;
     let owner = r.read_label_list("owner")?;
-    let owner = owner.iter().map(|&l| to_index(&owner_path, l, "owner")).collect::<Result<Vec<u32>>>()?;
-    if owner.len() != n_faces {
-        return Err(ImportError::invalid(&owner_path, format!("{} owners for {n_faces} faces", owner.len())));
-    }
+    let owner_header = r.header.clone();
 
     let nei_path = dir.join("neighbour");
     let bytes = read_bytes(&nei_path)?;
     let mut r = FoamReader::new(&nei_path, &bytes);
     r.read_header()?;
     let nei = r.read_label_list("neighbour")?;
-    if nei.len() > n_faces {
-        return Err(ImportError::invalid(&nei_path, format!("{} neighbours for {n_faces} faces", nei.len())));
-    }
-    let mut neighbour = vec![NO_CELL; n_faces];
-    for (f, &n) in nei.iter().enumerate() {
-        if n >= 0 {
-            neighbour[f] = to_index(&nei_path, n, "neighbour")?;
-        }
-    }
-    let n_cells = owner.iter().chain(neighbour.iter().filter(|&&n| n != NO_CELL)).map(|&c| c as usize + 1).max().unwrap_or(0);
+    let declared = owner_header.note_count("nCells").or(r.header.note_count("nCells"));
+    let labels = topology::cell_labels(&owner_path, &owner, &nei_path, &nei, n_faces, declared)?;
+    topology::note_counts(&owner_path, &owner_header, points.len(), n_faces, labels.n_internal)?;
+    topology::note_counts(&nei_path, &r.header, points.len(), n_faces, labels.n_internal)?;
 
     let boundary_path = dir.join("boundary");
     let patches = read_boundary(&boundary_path)?;
-    for p in &patches {
-        if p.start_face + p.n_faces > n_faces {
-            return Err(ImportError::invalid(
-                &boundary_path,
-                format!("patch '{}' spans faces {}..{} but there are {n_faces} faces", p.name, p.start_face, p.start_face + p.n_faces),
-            ));
-        }
-    }
-    let mesh = PolyMesh { points, face_offsets, face_points, owner, neighbour, n_cells };
+    topology::check_patches(&boundary_path, &patches, labels.n_internal, n_faces)?;
+    let mesh = PolyMesh { points, face_offsets, face_points, owner: labels.owner, neighbour: labels.neighbour, n_cells: labels.n_cells };
     mesh.validate().map_err(|m| ImportError::invalid(dir, format!("invalid polyMesh: {m}")))?;
     Ok(FoamMesh { mesh, patches, binary, dir: dir.to_path_buf() })
 }
@@ -129,11 +111,15 @@ pub fn read_boundary(path: &Path) -> Result<Vec<Patch>> {
     let mut r = FoamReader::new(path, &bytes);
     r.read_header()?;
     // The list: optional size, then '(' patches ')'.
-    match r.expect_token("the patch list")? {
-        Token::Punct(b'(') => {}
-        Token::Word(_) => r.expect_punct(b'(', "opening the patch list")?,
+    let size = match r.expect_token("the patch list")? {
+        Token::Punct(b'(') => None,
+        Token::Word(w) => {
+            let n = w.parse::<usize>().map_err(|_| r.error(format!("expected the number of patches, found '{w}'")))?;
+            r.expect_punct(b'(', "opening the patch list")?;
+            Some((n, r.position().1))
+        }
         t => return Err(r.error(format!("expected the patch list, found {}", show(&t)))),
-    }
+    };
     let mut patches = Vec::new();
     loop {
         let name = match r.expect_token("a patch name or ')'")? {
@@ -206,6 +192,15 @@ pub fn read_boundary(path: &Path) -> Result<Vec<Patch>> {
             }
         }
         patches.push(p);
+    }
+    if let Some((n, line)) = size {
+        if n != patches.len() {
+            return Err(ImportError::parse(
+                path,
+                Location::Line(line),
+                format!("the patch list says {n} patches but holds {}", patches.len()),
+            ));
+        }
     }
     Ok(patches)
 }

@@ -36,15 +36,28 @@ impl BlockLayout {
         }
     }
 
-    fn int(&self, b: &[u8]) -> u64 {
-        match (b.len(), self.big_endian) {
-            (4, false) => u32::from_le_bytes(b.try_into().unwrap()) as u64,
-            (4, true) => u32::from_be_bytes(b.try_into().unwrap()) as u64,
-            (8, false) => u64::from_le_bytes(b.try_into().unwrap()),
-            _ => u64::from_be_bytes(b.try_into().unwrap()),
-        }
+    /// Header integer `i` of `head` (as a size: larger than any block of memory is an error).
+    fn int(&self, head: &[u8], i: usize, what: &str) -> Result<usize, String> {
+        let hs = self.header_size();
+        let b = head.get(i * hs..(i + 1) * hs).ok_or_else(|| format!("{what}: the header ends before its integer {i}"))?;
+        let mut a = [0u8; 8];
+        let v = if self.big_endian {
+            a[8 - hs..].copy_from_slice(b);
+            u64::from_be_bytes(a)
+        } else {
+            a[..hs].copy_from_slice(b);
+            u64::from_le_bytes(a)
+        };
+        usize::try_from(v)
+            .ok()
+            .filter(|&n| n <= MAX_BLOCK)
+            .ok_or_else(|| format!("{what}: header value {v} is beyond the supported {MAX_BLOCK}"))
     }
 }
+
+/// The largest block or block count a header may give (bytes): a guard against sizes that
+/// would overflow before the data prove them wrong.
+const MAX_BLOCK: usize = 1 << 40;
 
 fn b64(s: &[u8]) -> Result<Vec<u8>, String> {
     base64::engine::general_purpose::STANDARD.decode(s).map_err(|e| format!("invalid base64: {e}"))
@@ -58,70 +71,88 @@ fn get<'a>(s: &'a [u8], n: usize, what: &str) -> Result<&'a [u8], String> {
     s.get(..n).ok_or_else(|| format!("{what}: the block ends after {} of {n} bytes", s.len()))
 }
 
+/// The size of a compressed block's header: `3 + nblocks` integers.
+fn compressed_header_bytes(nb: usize, layout: &BlockLayout) -> usize {
+    (3 + nb) * layout.header_size()
+}
+
 /// Decodes a base64 block starting at `s[0]` (whitespace removed); `s` may run past the block.
 pub fn decode_base64_block(s: &[u8], layout: &BlockLayout) -> Result<Vec<u8>, String> {
     let hs = layout.header_size();
     if !layout.zlib {
         let hchars = chars_for(hs);
         let head = get(s, hchars, "base64 header")?;
-        let n = layout.int(&b64(head)?[..hs]) as usize;
+        let n = layout.int(&b64(head)?, 0, "base64 header")?;
         return if head.contains(&b'=') {
             let data = b64(get(&s[hchars..], chars_for(n), "base64 data")?)?;
             Ok(get(&data, n, "base64 data")?.to_vec())
         } else {
             let all = b64(get(s, chars_for(hs + n), "base64 data")?)?;
-            Ok(get(&all[hs..], n, "base64 data")?.to_vec())
+            Ok(get(all.get(hs..).unwrap_or(&[]), n, "base64 data")?.to_vec())
         };
     }
     let first = b64(get(s, chars_for(3 * hs), "compressed header")?)?;
-    let nb = layout.int(&first[..hs]) as usize;
-    let hbytes = (3 + nb) * hs;
+    let nb = layout.int(&first, 0, "compressed header")?;
+    let hbytes = compressed_header_bytes(nb, layout);
     let hchars = chars_for(hbytes);
     let head_text = get(s, hchars, "compressed header")?;
     let head = b64(head_text)?;
-    let sizes: Vec<usize> = (0..nb).map(|i| layout.int(&head[(3 + i) * hs..(4 + i) * hs]) as usize).collect();
-    let total: usize = sizes.iter().sum();
+    let total = compressed_total(&head, nb, layout)?;
     let data = if head_text.contains(&b'=') {
         b64(get(&s[hchars..], chars_for(total), "compressed data")?)?
     } else {
         let all = b64(get(s, chars_for(hbytes + total), "compressed data")?)?;
-        all[hbytes.min(all.len())..].to_vec()
+        all.get(hbytes..).unwrap_or(&[]).to_vec()
     };
-    inflate(&head[..hbytes], &data, layout)
+    inflate(&head, nb, &data, layout)
+}
+
+/// The sum of a compressed header's block sizes.
+fn compressed_total(head: &[u8], nb: usize, layout: &BlockLayout) -> Result<usize, String> {
+    let mut total = 0usize;
+    for i in 0..nb {
+        total = total
+            .checked_add(layout.int(head, 3 + i, "compressed header")?)
+            .filter(|&t| t <= MAX_BLOCK)
+            .ok_or_else(|| format!("compressed header: the {nb} block sizes add up beyond {MAX_BLOCK} bytes"))?;
+    }
+    Ok(total)
 }
 
 /// Decodes a raw (appended) block starting at `s[0]`.
 pub fn decode_raw_block(s: &[u8], layout: &BlockLayout) -> Result<Vec<u8>, String> {
     let hs = layout.header_size();
     if !layout.zlib {
-        let n = layout.int(get(s, hs, "raw header")?) as usize;
+        let n = layout.int(get(s, hs, "raw header")?, 0, "raw header")?;
         return Ok(get(&s[hs..], n, "raw data")?.to_vec());
     }
-    let nb = layout.int(get(s, hs, "compressed header")?) as usize;
-    let hbytes = (3 + nb) * hs;
+    let nb = layout.int(get(s, hs, "compressed header")?, 0, "compressed header")?;
+    let hbytes = compressed_header_bytes(nb, layout);
     let head = get(s, hbytes, "compressed header")?;
-    let total: usize = (0..nb).map(|i| layout.int(&head[(3 + i) * hs..(4 + i) * hs]) as usize).sum();
+    let total = compressed_total(head, nb, layout)?;
     let data = get(&s[hbytes..], total, "compressed data")?;
-    inflate(head, data, layout)
+    inflate(head, nb, data, layout)
 }
 
-/// Inflates the zlib blocks described by `head` from `data`.
-fn inflate(head: &[u8], data: &[u8], layout: &BlockLayout) -> Result<Vec<u8>, String> {
-    let hs = layout.header_size();
-    let nb = layout.int(&head[..hs]) as usize;
-    let bs = layout.int(&head[hs..2 * hs]) as usize;
-    let last = layout.int(&head[2 * hs..3 * hs]) as usize;
-    let mut out = Vec::with_capacity(nb * bs);
+/// Inflates the `nb` zlib blocks described by `head` from `data`. Each block is inflated to at
+/// most the size its header gives (a longer one is an error), so memory follows the data.
+fn inflate(head: &[u8], nb: usize, data: &[u8], layout: &BlockLayout) -> Result<Vec<u8>, String> {
+    let bs = layout.int(head, 1, "compressed header")?;
+    let last = layout.int(head, 2, "compressed header")?;
+    let mut out = Vec::new();
     let mut at = 0usize;
     for i in 0..nb {
-        let cs = layout.int(&head[(3 + i) * hs..(4 + i) * hs]) as usize;
-        let chunk = data.get(at..at + cs).ok_or_else(|| format!("compressed block {i} runs past the data"))?;
+        let cs = layout.int(head, 3 + i, "compressed header")?;
+        let chunk =
+            at.checked_add(cs).and_then(|end| data.get(at..end)).ok_or_else(|| format!("compressed block {i} runs past the data"))?;
         at += cs;
         let want = if i + 1 == nb && last != 0 { last } else { bs };
         let before = out.len();
-        ZlibDecoder::new(chunk).read_to_end(&mut out).map_err(|e| format!("compressed block {i}: {e}"))?;
+        ZlibDecoder::new(chunk).take(want as u64 + 1).read_to_end(&mut out).map_err(|e| format!("compressed block {i}: {e}"))?;
         if out.len() - before != want {
-            return Err(format!("compressed block {i} inflates to {} bytes, the header says {want}", out.len() - before));
+            let got = out.len() - before;
+            let size = if got > want { format!("more than {want}") } else { got.to_string() };
+            return Err(format!("compressed block {i} inflates to {size} bytes, the header says {want}"));
         }
     }
     Ok(out)

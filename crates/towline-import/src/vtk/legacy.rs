@@ -8,13 +8,59 @@
 //! `PEDIGREE_IDS`, `COLOR_SCALARS` and `FIELD` arrays; `METADATA` blocks are skipped.
 //! Data types: `bit` is not supported; `float`, `double`, the (unsigned) `char`, `short`, `int`,
 //! `long` (64-bit), `vtktypeint64`, `vtktypeuint64` and `vtkIdType` (32-bit) are.
+//!
+//! Counts are held to the data: a section with fewer values than its header declares is an
+//! error naming where the next keyword came instead, one with more an error at the first extra
+//! number; `POINT_DATA`/`CELL_DATA` must match the dataset; a file that ends early is reported
+//! as truncated (line, or byte in BINARY files). Every cell entry is checked against the points
+//! ([`super::connectivity`]) and an error gives its line (ASCII) or byte (BINARY).
 
+use super::connectivity::push_cell;
 use super::raw::{RawArray, RawCells, RawGeometry};
 use crate::dataset::Location;
 use crate::error::{ImportError, Location as At, Result};
 use nalgebra::Matrix3;
 use std::path::Path;
 use towline_core::Vec3;
+
+/// Where a run of values starts in the file, to say where its `k`-th value is.
+#[derive(Debug, Clone, Copy)]
+struct Block {
+    /// Byte offset of the first value (binary) or of the text before it (ASCII).
+    pos: usize,
+    /// The line at `pos`.
+    line: usize,
+    /// Bytes per value for binary data; `None` for ASCII.
+    size: Option<usize>,
+}
+
+impl Block {
+    /// Where value `k` of the block is: its byte (binary) or line (ASCII; found by counting the
+    /// words again, which only an error pays for).
+    fn locate(&self, bytes: &[u8], k: usize) -> At {
+        if let Some(size) = self.size {
+            return At::Byte(self.pos.saturating_add(k.saturating_mul(size)));
+        }
+        let mut line = self.line;
+        let mut words = 0usize;
+        let mut in_word = false;
+        for &b in bytes.get(self.pos..).unwrap_or(&[]) {
+            if b.is_ascii_whitespace() {
+                in_word = false;
+                if b == b'\n' {
+                    line += 1;
+                }
+            } else if !in_word {
+                in_word = true;
+                if words == k {
+                    return At::Line(line);
+                }
+                words += 1;
+            }
+        }
+        At::Line(line)
+    }
+}
 
 struct Cursor<'a> {
     path: &'a Path,
@@ -55,7 +101,9 @@ impl<'a> Cursor<'a> {
     }
 
     fn expect_word(&mut self, what: &str) -> Result<&'a str> {
-        self.word()?.ok_or_else(|| self.error(format!("unexpected end of file, expected {what}")))
+        self.word()?.ok_or_else(|| {
+            ImportError::truncated(self.path, At::Line(self.line), format!("the file ends at line {}, expected {what}", self.line))
+        })
     }
 
     fn count(&mut self, what: &str) -> Result<usize> {
@@ -95,6 +143,11 @@ impl<'a> Cursor<'a> {
 
     /// `n` values of type `ty`.
     fn values(&mut self, n: usize, ty: &str, what: &str) -> Result<Vec<f64>> {
+        Ok(self.values_at(n, ty, what)?.0)
+    }
+
+    /// `n` values of type `ty`, and where they are.
+    fn values_at(&mut self, n: usize, ty: &str, what: &str) -> Result<(Vec<f64>, Block)> {
         if self.binary {
             let size = type_size(ty).ok_or_else(|| self.unsupported_type(ty, what))?;
             // Binary data start after the header line's newline.
@@ -103,26 +156,41 @@ impl<'a> Cursor<'a> {
                 return Err(self.error(format!("{what}: unexpected '{}' before binary data", rest.trim())));
             }
             let len = n.checked_mul(size).ok_or_else(|| self.error(format!("{what}: {n} values overflow")))?;
-            if self.bytes.len() - self.pos < len {
-                return Err(ImportError::parse(
+            let left = self.bytes.len() - self.pos;
+            let Some(block) = self.bytes.get(self.pos..self.pos + len) else {
+                return Err(ImportError::truncated(
                     self.path,
                     At::Byte(self.pos),
-                    format!("{what}: {n} {ty} values need {len} bytes, the file has {} left", self.bytes.len() - self.pos),
+                    format!("{what}: {n} {ty} values need {len} bytes, the file has {left} left (it ends after {} values)", left / size),
                 ));
-            }
-            let block = &self.bytes[self.pos..self.pos + len];
+            };
+            let at = Block { pos: self.pos, line: self.line, size: Some(size) };
             self.pos += len;
-            Ok(block.chunks_exact(size).map(|c| decode_be(c, ty)).collect())
+            Ok((block.chunks_exact(size).map(|c| decode_be(c, ty)).collect(), at))
         } else {
             if type_size(ty).is_none() {
                 return Err(self.unsupported_type(ty, what));
             }
+            let at = Block { pos: self.pos, line: self.line, size: None };
             let mut out = Vec::with_capacity(n.min(self.bytes.len() - self.pos));
-            for _ in 0..n {
-                let w = self.expect_word(what)?;
-                out.push(w.parse::<f64>().map_err(|_| self.error(format!("{what}: expected a number, found '{w}'")))?);
+            for i in 0..n {
+                let Some(w) = self.word()? else {
+                    return Err(ImportError::truncated(
+                        self.path,
+                        At::Line(self.line),
+                        format!("{what}: the file ends at line {} after {i} of the {n} values", self.line),
+                    ));
+                };
+                let x = w.parse::<f64>().map_err(|_| {
+                    if w.starts_with(|c: char| c.is_ascii_alphabetic()) {
+                        self.error(format!("{what}: the header declares {n} values, but only {i} come before '{w}'"))
+                    } else {
+                        self.error(format!("{what}: expected a number, found '{w}'"))
+                    }
+                })?;
+                out.push(x);
             }
-            Ok(out)
+            Ok((out, at))
         }
     }
 
@@ -170,21 +238,29 @@ fn to_vec3(v: &[f64]) -> Vec<Vec3> {
     v.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect()
 }
 
-fn index(path: &Path, v: f64, what: &str) -> Result<u32> {
-    if v >= 0.0 && v < u32::MAX as f64 && v.fract() == 0.0 {
-        Ok(v as u32)
-    } else {
-        Err(ImportError::parse(path, At::Key(what.into()), format!("{v} is not a valid index")))
-    }
+/// A non-negative integer entry (a count or an offset), or `None`.
+fn as_count(v: f64) -> Option<usize> {
+    (v >= 0.0 && v <= crate::dataset::MAX_ITEMS as f64 && v.fract() == 0.0).then_some(v as usize)
+}
+
+/// Cells as read: each cell's range of `list` (its points or polyhedron face stream), the list,
+/// and where the list is in the file.
+struct LegacyCells {
+    ranges: Vec<(usize, usize)>,
+    list: Vec<f64>,
+    block: Block,
+    /// The keyword of the list (`CELLS` or `CONNECTIVITY`) and its line.
+    name: &'static str,
+    line: usize,
 }
 
 /// The dataset-describing parts as they are read.
 #[derive(Default)]
 struct Parts {
     dataset: String,
-    points: Option<Vec<Vec3>>,
-    cells: Option<(Vec<usize>, Vec<f64>)>,
-    types: Option<Vec<u8>>,
+    points: Option<(Vec<Vec3>, usize)>,
+    cells: Option<LegacyCells>,
+    types: Option<(Vec<f64>, Block, usize)>,
     dims: Option<[usize; 3]>,
     origin: Vec3,
     spacing: Option<Vec3>,
@@ -213,8 +289,15 @@ pub fn read_legacy(path: &Path, bytes: &[u8]) -> Result<(RawGeometry, Vec<RawArr
     let mut parts = Parts::default();
     let mut arrays = Vec::new();
     let mut section: Option<(Location, usize)> = None;
+    // POINT_DATA / CELL_DATA headers: where, their count and line.
+    let mut sections: Vec<(Location, usize, usize)> = Vec::new();
     while let Some(kw) = c.word()? {
         let kw_up = kw.to_ascii_uppercase();
+        if kw.parse::<f64>().is_ok() {
+            return Err(c.error(format!(
+                "unexpected number '{kw}' where a keyword should be: the data before it have more values than their header declares"
+            )));
+        }
         match kw_up.as_str() {
             "DATASET" => {
                 parts.dataset = c.expect_word("the dataset type")?.to_ascii_uppercase();
@@ -227,12 +310,14 @@ pub fn read_legacy(path: &Path, bytes: &[u8]) -> Result<(RawGeometry, Vec<RawArr
                 }
             }
             "POINTS" => {
+                let line = c.line;
                 let n = c.count("the point count")?;
                 let ty = c.expect_word("the point data type")?;
                 let len = c.times(3, n, "POINTS")?;
-                parts.points = Some(to_vec3(&c.values(len, ty, "POINTS")?));
+                parts.points = Some((to_vec3(&c.values(len, ty, "POINTS")?), line));
             }
             "CELLS" => {
+                let line = c.line;
                 let a = c.count("the cell count")?;
                 let b = c.count("the cell list size")?;
                 if new_cells {
@@ -243,59 +328,79 @@ pub fn read_legacy(path: &Path, bytes: &[u8]) -> Result<(RawGeometry, Vec<RawArr
                         let which = c.expect_word("OFFSETS or CONNECTIVITY")?.to_ascii_uppercase();
                         let ty = c.expect_word("a data type")?;
                         match which.as_str() {
-                            "OFFSETS" => offsets = Some(c.values(a, ty, "OFFSETS")?),
-                            "CONNECTIVITY" => conn = Some(c.values(b, ty, "CONNECTIVITY")?),
+                            "OFFSETS" => offsets = Some(c.values_at(a, ty, "OFFSETS")?),
+                            "CONNECTIVITY" => conn = Some(c.values_at(b, ty, "CONNECTIVITY")?),
                             other => return Err(c.error(format!("expected OFFSETS or CONNECTIVITY after CELLS, found '{other}'"))),
                         }
                     }
-                    let offsets = offsets.ok_or_else(|| c.error("CELLS without OFFSETS"))?;
-                    let conn = conn.ok_or_else(|| c.error("CELLS without CONNECTIVITY"))?;
-                    let mut starts = Vec::with_capacity(offsets.len());
+                    let (offsets, oblock) = offsets.ok_or_else(|| c.error("CELLS without OFFSETS"))?;
+                    let (conn, cblock) = conn.ok_or_else(|| c.error("CELLS without CONNECTIVITY"))?;
+                    // `a` offsets for a − 1 cells, the last one the connectivity's length.
+                    let mut ranges = Vec::with_capacity(offsets.len().saturating_sub(1));
+                    let mut last = 0usize;
                     for (i, &o) in offsets.iter().enumerate() {
-                        let o = index(path, o, "OFFSETS")? as usize;
-                        if o > conn.len() || starts.last().is_some_and(|&l| o < l) {
-                            return Err(ImportError::parse(
-                                path,
-                                At::Key("OFFSETS".into()),
-                                format!("offset {i} = {o} is out of order or past the connectivity"),
-                            ));
+                        let bad = |m: String| ImportError::parse(path, oblock.locate(bytes, i), format!("OFFSETS entry {i}: {m}"));
+                        let o = as_count(o).ok_or_else(|| bad(format!("{o} is not an offset")))?;
+                        if o > conn.len() || o < last || (i == 0 && o != 0) {
+                            return Err(bad(format!(
+                                "offset {o} is out of order or past the connectivity (the previous offset is {last}, CONNECTIVITY has {} entries)",
+                                conn.len()
+                            )));
                         }
-                        starts.push(o);
+                        if i > 0 {
+                            ranges.push((last, o));
+                        }
+                        last = o;
                     }
-                    parts.cells = Some((starts, conn));
+                    if last != conn.len() {
+                        return Err(ImportError::parse(
+                            path,
+                            oblock.locate(bytes, offsets.len().saturating_sub(1)),
+                            format!("OFFSETS: the last offset is {last}, but CONNECTIVITY has {} entries", conn.len()),
+                        ));
+                    }
+                    parts.cells = Some(LegacyCells { ranges, list: conn, block: cblock, name: "CONNECTIVITY", line });
                 } else {
-                    let list = c.values(b, "int", "CELLS")?;
+                    let (list, block) = c.values_at(b, "int", "CELLS")?;
                     // Each cell: count, then that many entries.
-                    let mut starts = Vec::with_capacity(a.min(list.len()) + 1);
-                    let mut data = Vec::with_capacity(list.len());
+                    let mut ranges = Vec::with_capacity(a.min(list.len()));
                     let mut at = 0usize;
                     for i in 0..a {
-                        let k = *list
-                            .get(at)
-                            .ok_or_else(|| ImportError::parse(path, At::Key("CELLS".into()), format!("the list ends before cell {i}")))?;
-                        let k = index(path, k, "CELLS")? as usize;
-                        let cell = list
-                            .get(at + 1..at + 1 + k)
-                            .ok_or_else(|| ImportError::parse(path, At::Key("CELLS".into()), format!("cell {i} runs past the list")))?;
-                        starts.push(data.len());
-                        data.extend_from_slice(cell);
+                        let Some(&k) = list.get(at) else {
+                            return Err(ImportError::parse(
+                                path,
+                                At::Line(line),
+                                format!("CELLS {a} {b}: the list of {b} entries ends before cell {i}"),
+                            ));
+                        };
+                        let k = as_count(k).filter(|&k| k < list.len() - at).ok_or_else(|| {
+                            ImportError::parse(
+                                path,
+                                block.locate(bytes, at),
+                                format!(
+                                    "CELLS entry {at}: cell {i} has {k} entries, more than the {} left in the list",
+                                    list.len() - at - 1
+                                ),
+                            )
+                        })?;
+                        ranges.push((at + 1, at + 1 + k));
                         at += 1 + k;
                     }
-                    starts.push(data.len());
                     if at != list.len() {
                         return Err(ImportError::parse(
                             path,
-                            At::Key("CELLS".into()),
-                            format!("the cells use {at} of {} list entries", list.len()),
+                            At::Line(line),
+                            format!("CELLS {a} {b}: the cells use {at} of {} list entries", list.len()),
                         ));
                     }
-                    parts.cells = Some((starts, data));
+                    parts.cells = Some(LegacyCells { ranges, list, block, name: "CELLS", line });
                 }
             }
             "CELL_TYPES" => {
+                let line = c.line;
                 let n = c.count("the cell type count")?;
-                let t = c.values(n, "int", "CELL_TYPES")?;
-                parts.types = Some(t.iter().map(|&v| if (0.0..=255.0).contains(&v) { v as u8 } else { 255 }).collect());
+                let (t, block) = c.values_at(n, "int", "CELL_TYPES")?;
+                parts.types = Some((t, block, line));
             }
             "DIMENSIONS" => parts.dims = Some([c.count("nx")?, c.count("ny")?, c.count("nz")?]),
             "ORIGIN" => parts.origin = Vec3::new(c.number("ORIGIN x")?, c.number("ORIGIN y")?, c.number("ORIGIN z")?),
@@ -309,8 +414,11 @@ pub fn read_legacy(path: &Path, bytes: &[u8]) -> Result<(RawGeometry, Vec<RawArr
                 parts.coords[k] = Some(c.values(n, ty, kw)?);
             }
             "POINT_DATA" | "CELL_DATA" => {
+                let line = c.line;
                 let n = c.count("the attribute count")?;
-                section = Some((if kw_up == "POINT_DATA" { Location::Points } else { Location::Cells }, n));
+                let at = if kw_up == "POINT_DATA" { Location::Points } else { Location::Cells };
+                section = Some((at, n));
+                sections.push((at, n, line));
             }
             "FIELD" => {
                 let _name = c.expect_word("the field name")?;
@@ -396,7 +504,17 @@ pub fn read_legacy(path: &Path, bytes: &[u8]) -> Result<(RawGeometry, Vec<RawArr
             _ => return Err(c.error(format!("unexpected keyword '{kw}'"))),
         }
     }
-    let geometry = geometry_of(path, parts)?;
+    let geometry = geometry_of(path, bytes, parts)?;
+    for (at, n, line) in sections {
+        let (want, what) = match at {
+            Location::Points => (geometry.n_points(), "points"),
+            Location::Cells => (geometry.n_cells(), "cells"),
+        };
+        if n != want {
+            let kw = if at == Location::Points { "POINT_DATA" } else { "CELL_DATA" };
+            return Err(ImportError::parse(path, At::Line(line), format!("{kw} {n}, but the dataset has {want} {what}")));
+        }
+    }
     let format = format!("VTK legacy {} (version {version})", if c.binary { "BINARY" } else { "ASCII" });
     Ok((geometry, arrays, format))
 }
@@ -412,22 +530,43 @@ fn check_dims(path: &Path, d: &[usize; 3]) -> Result<()> {
     }
 }
 
-fn geometry_of(path: &Path, p: Parts) -> Result<RawGeometry> {
+fn geometry_of(path: &Path, bytes: &[u8], p: Parts) -> Result<RawGeometry> {
     let missing = |what: &str| ImportError::parse(path, At::Key(what.into()), format!("missing for DATASET {}", p.dataset));
     match p.dataset.as_str() {
         "UNSTRUCTURED_GRID" => {
-            let points = p.points.clone().ok_or_else(|| missing("POINTS"))?;
-            let (starts, data) = p.cells.clone().ok_or_else(|| missing("CELLS"))?;
-            let types = p.types.clone().ok_or_else(|| missing("CELL_TYPES"))?;
-            if types.len() + 1 != starts.len() {
+            let (points, _) = p.points.ok_or_else(|| missing("POINTS"))?;
+            let cells = p.cells.ok_or_else(|| missing("CELLS"))?;
+            let (raw_types, tblock, tline) = p.types.ok_or_else(|| missing("CELL_TYPES"))?;
+            if raw_types.len() != cells.ranges.len() {
                 return Err(ImportError::parse(
                     path,
-                    At::Key("CELL_TYPES".into()),
-                    format!("{} cell types for {} cells", types.len(), starts.len().saturating_sub(1)),
+                    At::Line(tline),
+                    format!("CELL_TYPES {} for {} cells (CELLS at line {})", raw_types.len(), cells.ranges.len(), cells.line),
                 ));
             }
-            let data = data.iter().map(|&v| index(path, v, "CELLS")).collect::<Result<Vec<u32>>>()?;
-            Ok(RawGeometry::Unstructured { points, cells: RawCells { types, offsets: starts, data } })
+            let mut types = Vec::with_capacity(raw_types.len());
+            for (i, &t) in raw_types.iter().enumerate() {
+                let t = as_count(t).and_then(|t| u8::try_from(t).ok()).ok_or_else(|| {
+                    ImportError::parse(
+                        path,
+                        tblock.locate(bytes, i),
+                        format!("CELL_TYPES: cell {i} has type {t}, not a VTK cell type (0..=255)"),
+                    )
+                })?;
+                types.push(t);
+            }
+            let mut offsets = Vec::with_capacity(types.len() + 1);
+            offsets.push(0);
+            let mut data = Vec::with_capacity(cells.list.len());
+            for (i, (&t, &(a, b))) in types.iter().zip(&cells.ranges).enumerate() {
+                push_cell(&mut data, &format!("cell {i}"), &cells.list[a..b], t == crate::mesh::cells::VTK_POLYHEDRON, points.len(), 0)
+                    .map_err(|e| {
+                        let k = a + e.entry;
+                        ImportError::parse(path, cells.block.locate(bytes, k), format!("{} entry {k}: {}", cells.name, e.message))
+                    })?;
+                offsets.push(data.len());
+            }
+            Ok(RawGeometry::Unstructured { points, cells: RawCells { types, offsets, data } })
         }
         "STRUCTURED_POINTS" => {
             let dims = p.dims.ok_or_else(|| missing("DIMENSIONS"))?;
@@ -440,8 +579,16 @@ fn geometry_of(path: &Path, p: Parts) -> Result<RawGeometry> {
             let names = ["X_COORDINATES", "Y_COORDINATES", "Z_COORDINATES"];
             let lines = [x.ok_or_else(|| missing(names[0]))?, y.ok_or_else(|| missing(names[1]))?, z.ok_or_else(|| missing(names[2]))?];
             if let Some(d) = p.dims {
-                if d != [lines[0].len(), lines[1].len(), lines[2].len()] {
-                    return Err(ImportError::parse(path, At::Key("DIMENSIONS".into()), "do not match the coordinate counts"));
+                let counts = [lines[0].len(), lines[1].len(), lines[2].len()];
+                if d != counts {
+                    return Err(ImportError::parse(
+                        path,
+                        At::Key("DIMENSIONS".into()),
+                        format!(
+                            "DIMENSIONS {} {} {} do not match the coordinate counts {} {} {}",
+                            d[0], d[1], d[2], counts[0], counts[1], counts[2]
+                        ),
+                    ));
                 }
             }
             Ok(RawGeometry::Rectilinear { lines })
@@ -449,7 +596,15 @@ fn geometry_of(path: &Path, p: Parts) -> Result<RawGeometry> {
         "STRUCTURED_GRID" => {
             let dims = p.dims.ok_or_else(|| missing("DIMENSIONS"))?;
             check_dims(path, &dims)?;
-            let points = p.points.ok_or_else(|| missing("POINTS"))?;
+            let (points, line) = p.points.ok_or_else(|| missing("POINTS"))?;
+            let want = dims.iter().product::<usize>();
+            if points.len() != want {
+                return Err(ImportError::parse(
+                    path,
+                    At::Line(line),
+                    format!("POINTS {}, but DIMENSIONS {} {} {} make {want} points", points.len(), dims[0], dims[1], dims[2]),
+                ));
+            }
             Ok(RawGeometry::Structured { dims, points })
         }
         "" => Err(ImportError::parse(path, At::Key("DATASET".into()), "missing")),

@@ -1,11 +1,12 @@
 //! VTK files: legacy `.vtk` ([`legacy`]) and XML `.vtu`/`.vti`/`.vtr`/`.vts`/`.vtm` ([`xml`],
-//! with the binary encodings in [`encoding`]), turned into a [`Dataset`](crate::dataset::Dataset)
-//! through [`raw`].
+//! with the binary encodings in [`encoding`]), their cell connectivity checked entry by entry
+//! ([`connectivity`]), turned into a [`Dataset`](crate::dataset::Dataset) through [`raw`].
 //!
 //! The velocity is the array named as asked (default `U`; exact name first, then ignoring case)
 //! with three components, from `CELL_DATA` when the file has it both per cell and per point
 //! (foamToVTK writes both; the cell values are the solver's own), unless point data are asked for.
 
+pub mod connectivity;
 pub mod encoding;
 pub mod legacy;
 pub mod raw;

@@ -7,8 +7,15 @@
 //! is read.
 //!
 //! The XML before `<AppendedData>` is parsed with quick-xml; the appended section, which may hold
-//! raw bytes no XML parser accepts, is located and read directly.
+//! raw bytes no XML parser accepts, is located and read directly. A file that ends with elements
+//! still open (or, with appended data, without `</AppendedData></VTKFile>` at its end) is
+//! reported as truncated, with the line and byte where it ends and the elements open there.
+//! Counts are checked against the data: `NumberOfPoints`/`NumberOfCells` and piece extents
+//! against the arrays' lengths, the last cell offset against the connectivity's length, every
+//! connectivity entry against the piece's points (see [`super::connectivity`]); sizes from the
+//! headers are only allocated once the data behind them have been decoded.
 
+use super::connectivity::push_cell;
 use super::encoding::{decode_base64_block, decode_raw_block, to_numbers, BlockLayout};
 use super::raw::{RawArray, RawCells, RawGeometry};
 use crate::dataset::Location;
@@ -18,6 +25,9 @@ use quick_xml::events::{BytesStart, Event};
 use quick_xml::Reader;
 use std::path::{Path, PathBuf};
 use towline_core::Vec3;
+
+/// The most components a `DataArray` may declare.
+const MAX_COMPONENTS: usize = 1 << 16;
 
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Section {
@@ -85,8 +95,31 @@ fn numbers<const N: usize>(path: &Path, s: &str, what: &str, line: usize) -> Res
 }
 
 fn extent(path: &Path, s: &str, line: usize) -> Result<[i64; 6]> {
-    let v = numbers::<6>(path, s, "Extent", line)?;
-    Ok(v.map(|x| x as i64))
+    let bad = || ImportError::parse(path, At::Line(line), format!("Extent='{s}' is not 6 integers"));
+    let v: Vec<i64> = s.split_whitespace().map(|w| w.parse::<i64>()).collect::<std::result::Result<_, _>>().map_err(|_| bad())?;
+    v.try_into().map_err(|_| bad())
+}
+
+/// An element open while parsing: its tag, its `Name` attribute and its line.
+#[derive(Debug, Clone)]
+struct Open {
+    tag: String,
+    name: Option<String>,
+    line: usize,
+}
+
+/// The open elements, innermost last, as a message shows them.
+fn show_open(stack: &[Open]) -> String {
+    let Some((inner, outer)) = stack.split_last() else { return "no element open".into() };
+    let name = |o: &Open| match &o.name {
+        Some(n) => format!("<{} Name=\"{n}\">", o.tag),
+        None => format!("<{}>", o.tag),
+    };
+    let mut s = format!("inside {} (opened at line {})", name(inner), inner.line);
+    if !outer.is_empty() {
+        s += &format!(", within {}", outer.iter().map(name).collect::<Vec<_>>().join(" "));
+    }
+    s
 }
 
 struct Parser<'a> {
@@ -95,11 +128,15 @@ struct Parser<'a> {
     file: XmlFile,
     section: Section,
     current: Option<XmlArray>,
+    stack: Vec<Open>,
 }
 
 impl Parser<'_> {
     fn open(&mut self, e: &BytesStart<'_>, empty: bool, line: usize) -> Result<()> {
         let path = self.path;
+        if !empty {
+            self.stack.push(Open { tag: String::from_utf8_lossy(e.name().as_ref()).into_owned(), name: attr(e, "Name"), line });
+        }
         match e.name().as_ref() {
             b"VTKFile" => {
                 self.file.kind = attr(e, "type").unwrap_or_default();
@@ -138,10 +175,13 @@ impl Parser<'_> {
             b"Piece" => {
                 let count = |k: &str| -> Result<usize> {
                     match attr(e, k) {
-                        Some(v) => v
-                            .trim()
-                            .parse::<usize>()
-                            .map_err(|_| ImportError::parse(path, At::Line(line), format!("{k}='{v}' is not a count"))),
+                        Some(v) => v.trim().parse::<usize>().ok().filter(|&n| n <= crate::dataset::MAX_ITEMS).ok_or_else(|| {
+                            ImportError::parse(
+                                path,
+                                At::Line(line),
+                                format!("{k}='{v}' is not a count (0..={})", crate::dataset::MAX_ITEMS),
+                            )
+                        }),
                         None => Ok(0),
                     }
                 };
@@ -163,10 +203,9 @@ impl Parser<'_> {
             }
             b"DataArray" => {
                 let components = match attr(e, "NumberOfComponents") {
-                    Some(v) => v
-                        .trim()
-                        .parse()
-                        .map_err(|_| ImportError::parse(path, At::Line(line), format!("NumberOfComponents='{v}' is not a count")))?,
+                    Some(v) => v.trim().parse::<usize>().ok().filter(|&n| (1..=MAX_COMPONENTS).contains(&n)).ok_or_else(|| {
+                        ImportError::parse(path, At::Line(line), format!("NumberOfComponents='{v}' is not a count of 1..={MAX_COMPONENTS}"))
+                    })?,
                     None => 1,
                 };
                 let offset = match attr(e, "offset") {
@@ -200,6 +239,7 @@ impl Parser<'_> {
     }
 
     fn close(&mut self, name: &[u8]) {
+        self.stack.pop();
         match name {
             b"DataArray" => {
                 if let Some(a) = self.current.take() {
@@ -235,11 +275,28 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<XmlFile> {
         }
         None => bytes.len(),
     };
-    let mut p = Parser { path, bytes, file, section: Section::Other, current: None };
+    let mut p = Parser { path, bytes, file, section: Section::Other, current: None, stack: Vec::new() };
     let mut reader = Reader::from_reader(&bytes[..xml_end]);
     loop {
         let pos = reader.buffer_position() as usize;
-        let ev = reader.read_event().map_err(|e| ImportError::parse(path, At::Line(line_of(p.bytes, pos)), format!("XML: {e}")))?;
+        let ev = match reader.read_event() {
+            Ok(ev) => ev,
+            Err(quick_xml::Error::Syntax(e)) if !matches!(e, quick_xml::errors::SyntaxError::InvalidBangMarkup) => {
+                // An unclosed tag, comment, declaration or CDATA: the input ended inside it.
+                let end = reader.buffer_position() as usize;
+                return Err(ImportError::truncated(
+                    path,
+                    At::Line(line_of(bytes, end)),
+                    format!(
+                        "the file ends at line {} (byte {end}) in a tag begun at line {} ({e}), {}",
+                        line_of(bytes, end),
+                        line_of(bytes, pos),
+                        show_open(&p.stack)
+                    ),
+                ));
+            }
+            Err(e) => return Err(ImportError::parse(path, At::Line(line_of(p.bytes, pos)), format!("XML: {e}"))),
+        };
         match ev {
             Event::Eof => break,
             Event::Start(e) => p.open(&e, false, line_of(p.bytes, pos))?,
@@ -255,6 +312,42 @@ fn parse(path: &Path, bytes: &[u8]) -> Result<XmlFile> {
     }
     if p.file.layout.is_none() {
         return Err(ImportError::parse(path, At::Line(1), "no <VTKFile> element: not an XML VTK file"));
+    }
+    match p.file.appended {
+        None if !p.stack.is_empty() => {
+            return Err(ImportError::truncated(
+                path,
+                At::Line(line_of(bytes, bytes.len())),
+                format!("the file ends at line {} (byte {}) {}", line_of(bytes, bytes.len()), bytes.len(), show_open(&p.stack)),
+            ));
+        }
+        Some(_) => {
+            if p.stack.len() != 1 {
+                return Err(ImportError::parse(
+                    path,
+                    At::Line(line_of(bytes, xml_end)),
+                    format!(
+                        "<AppendedData> must follow the dataset's elements directly inside <VTKFile>; it comes {}",
+                        show_open(&p.stack)
+                    ),
+                ));
+            }
+            let tail: Vec<u8> = bytes[xml_end..].iter().rev().copied().filter(|b| !b.is_ascii_whitespace()).take(32).collect();
+            let want: Vec<u8> = b"</AppendedData></VTKFile>".iter().rev().copied().collect();
+            if !tail.starts_with(&want) {
+                return Err(ImportError::truncated(
+                    path,
+                    At::Byte(bytes.len()),
+                    format!(
+                        "the file ends at byte {} (line {}) inside <AppendedData> (opened at line {}): it does not end with </AppendedData></VTKFile>",
+                        bytes.len(),
+                        line_of(bytes, bytes.len()),
+                        line_of(bytes, xml_end)
+                    ),
+                ));
+            }
+        }
+        None => {}
     }
     Ok(p.file)
 }
@@ -283,7 +376,10 @@ impl XmlFile {
             "appended" => {
                 let (raw_enc, start) = self.appended.ok_or_else(|| err("format='appended' but the file has no <AppendedData>".into()))?;
                 let offset = a.offset.ok_or_else(|| err("format='appended' without an offset".into()))?;
-                let block = bytes.get(start + offset..).ok_or_else(|| err(format!("offset {offset} is past the end of the file")))?;
+                let block = start
+                    .checked_add(offset)
+                    .and_then(|at| bytes.get(at..))
+                    .ok_or_else(|| err(format!("offset {offset} is past the end of the file")))?;
                 let raw = if raw_enc { decode_raw_block(block, &layout) } else { decode_base64_block(block, &layout) }.map_err(err)?;
                 to_numbers(&raw, &a.ty, layout.big_endian).map_err(err)?
             }
@@ -294,7 +390,7 @@ impl XmlFile {
     /// The values of array `a`, checked to hold `tuples` tuples.
     fn values(&self, path: &Path, bytes: &[u8], a: &XmlArray, tuples: usize) -> Result<Vec<f64>> {
         let values = self.decode(path, bytes, a)?;
-        if values.len() != tuples * a.components {
+        if tuples.checked_mul(a.components) != Some(values.len()) {
             return Err(ImportError::parse(
                 path,
                 At::Line(a.line),
@@ -322,27 +418,42 @@ fn to_index(path: &Path, v: f64, what: &str, line: usize) -> Result<u32> {
     }
 }
 
-/// Node and cell counts of an extent.
+/// Node counts of a valid extent (`e[2k] ≤ e[2k+1]`, checked by the caller); 1 for an empty
+/// range.
 fn extent_dims(e: &[i64; 6]) -> [usize; 3] {
-    [(e[1] - e[0] + 1).max(1) as usize, (e[3] - e[2] + 1).max(1) as usize, (e[5] - e[4] + 1).max(1) as usize]
+    std::array::from_fn(|k| usize::try_from(e[2 * k + 1].saturating_sub(e[2 * k]).saturating_add(1)).unwrap_or(1).max(1))
 }
 
-/// Copies a piece's tuples into the whole extent's array.
+/// The extent's node counts, if its ranges are ordered and it holds at most
+/// [`MAX_ITEMS`](crate::dataset::MAX_ITEMS) nodes.
+fn checked_dims(e: &[i64; 6]) -> Option<[usize; 3]> {
+    let mut d = [0usize; 3];
+    for k in 0..3 {
+        let n = e[2 * k + 1].checked_sub(e[2 * k])?.checked_add(1)?;
+        d[k] = usize::try_from(n).ok().filter(|&n| n >= 1)?;
+    }
+    d[0].checked_mul(d[1])?.checked_mul(d[2]).filter(|&n| n <= crate::dataset::MAX_ITEMS)?;
+    Some(d)
+}
+
+/// Copies a piece's tuples into the whole extent's array (extents checked by the caller: the
+/// piece inside the whole, `src` holding the piece's tuples, `dst` the whole's).
 fn scatter(whole: &[i64; 6], piece: &[i64; 6], cells: bool, comps: usize, src: &[f64], dst: &mut [f64]) {
     let wd = extent_dims(whole).map(|n| if cells { n.saturating_sub(1).max(1) } else { n });
     let pd = extent_dims(piece).map(|n| if cells { n.saturating_sub(1).max(1) } else { n });
+    let shift: [usize; 3] = std::array::from_fn(|k| usize::try_from(piece[2 * k] - whole[2 * k]).unwrap_or(0));
     for k in 0..pd[2] {
         for j in 0..pd[1] {
             for i in 0..pd[0] {
-                let gi = i + (piece[0] - whole[0]) as usize;
-                let gj = j + (piece[2] - whole[2]) as usize;
-                let gk = k + (piece[4] - whole[4]) as usize;
+                let (gi, gj, gk) = (i + shift[0], j + shift[1], k + shift[2]);
                 if gi >= wd[0] || gj >= wd[1] || gk >= wd[2] {
                     continue;
                 }
                 let s = (i + pd[0] * (j + pd[1] * k)) * comps;
                 let d = (gi + wd[0] * (gj + wd[1] * gk)) * comps;
-                dst[d..d + comps].copy_from_slice(&src[s..s + comps]);
+                if let (Some(from), Some(to)) = (src.get(s..s + comps), dst.get_mut(d..d + comps)) {
+                    to.copy_from_slice(from);
+                }
             }
         }
     }
@@ -375,10 +486,11 @@ pub fn read_xml(path: &Path, bytes: &[u8]) -> Result<(RawGeometry, Vec<RawArray>
     Ok((geometry, arrays, format))
 }
 
-/// Puts piece `p`'s values of an array (location, components) into the whole array.
-type Placer<'a> = dyn Fn(usize, Location, usize, &[f64], &mut Vec<f64>) + 'a;
+/// Puts the pieces' values of an array (location, components, each piece's values) into one array.
+type Placer<'a> = dyn Fn(Location, usize, &[Vec<f64>]) -> Vec<f64> + 'a;
 
-/// Point and cell arrays of every piece, concatenated (names present in all pieces only).
+/// Point and cell arrays of every piece, concatenated (names present in all pieces only). Every
+/// piece is decoded (and its length checked against `count`) before `place` allocates the whole.
 fn data_arrays(
     path: &Path,
     bytes: &[u8],
@@ -391,30 +503,43 @@ fn data_arrays(
         let names: Vec<(String, usize)> =
             file.arrays.iter().filter(|a| a.piece == 0 && a.section == section).map(|a| (a.name.clone(), a.components)).collect();
         'names: for (name, comps) in names {
-            let mut values = Vec::new();
+            let mut pieces = Vec::with_capacity(file.pieces.len());
             for piece in 0..file.pieces.len() {
                 let Some(a) = file.find(piece, section, Some(&name)).filter(|a| a.components == comps) else { continue 'names };
-                let v = file.values(path, bytes, a, count(piece, at))?;
-                match place {
-                    Some(f) => f(piece, at, comps, &v, &mut values),
-                    None => values.extend_from_slice(&v),
-                }
+                pieces.push(file.values(path, bytes, a, count(piece, at))?);
             }
+            let values = match place {
+                Some(f) => f(at, comps, &pieces),
+                None => pieces.concat(),
+            };
             out.push(RawArray { name, components: comps, values, at });
         }
     }
     Ok(out)
 }
 
+/// The points array of piece `pi`, checked to have 3 components and `n` tuples.
+fn piece_points(path: &Path, bytes: &[u8], file: &XmlFile, pi: usize, n: usize) -> Result<Vec<f64>> {
+    let pa = file
+        .find(pi, Section::Points, None)
+        .ok_or_else(|| ImportError::parse(path, At::Key("Points".into()), format!("piece {pi} has no points")))?;
+    if pa.components != 3 {
+        return Err(ImportError::parse(
+            path,
+            At::Line(pa.line),
+            format!("DataArray '{}': points have {} components, 3 expected", pa.name, pa.components),
+        ));
+    }
+    file.values(path, bytes, pa, n)
+}
+
 fn unstructured(path: &Path, bytes: &[u8], file: &XmlFile) -> Result<(RawGeometry, Vec<RawArray>)> {
     let mut points = Vec::new();
     let mut cells = RawCells { offsets: vec![0], ..RawCells::default() };
+    let several = file.pieces.len() > 1;
     for (pi, piece) in file.pieces.iter().enumerate() {
-        let base = points.len() as u32;
-        let pa = file
-            .find(pi, Section::Points, None)
-            .ok_or_else(|| ImportError::parse(path, At::Key("Points".into()), format!("piece {pi} has no points")))?;
-        let pv = file.values(path, bytes, pa, piece.n_points)?;
+        let base = points.len();
+        let pv = piece_points(path, bytes, file, pi, piece.n_points)?;
         points.extend(pv.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])));
         let get = |name: &str| -> Result<Option<(&XmlArray, Vec<f64>)>> {
             match file.find(pi, Section::Cells, Some(name)) {
@@ -439,49 +564,64 @@ fn unstructured(path: &Path, bytes: &[u8], file: &XmlFile) -> Result<(RawGeometr
         let mut start = 0usize;
         let mut face_start = 0usize;
         for i in 0..piece.n_cells {
+            let cell = if several { format!("piece {pi}, cell {i}") } else { format!("cell {i}") };
             let end = to_index(path, offs[i], "offsets", oa.line)? as usize;
             if end < start || end > conn.len() {
                 return Err(ImportError::parse(
                     path,
                     At::Line(oa.line),
-                    format!("offsets: cell {i} ends at {end}, outside {start}..={}", conn.len()),
+                    format!("DataArray 'offsets' entry {i}: {cell} ends at {end}, outside {start}..={}", conn.len()),
                 ));
             }
             let t = to_index(path, types[i], "types", ta.line)?;
-            let t = u8::try_from(t).map_err(|_| ImportError::parse(path, At::Line(ta.line), format!("types: cell {i} has type {t}")))?;
+            let t = u8::try_from(t)
+                .map_err(|_| ImportError::parse(path, At::Line(ta.line), format!("DataArray 'types' entry {i}: {cell} has type {t}")))?;
             if t == crate::mesh::cells::VTK_POLYHEDRON {
                 let (fa, fv) = faces.as_ref().ok_or_else(|| missing("faces"))?;
                 let (foa, fov) = faceoffsets.as_ref().ok_or_else(|| missing("faceoffsets"))?;
                 let fend = to_index(path, fov[i], "faceoffsets", foa.line)? as usize;
                 let stream = fv.get(face_start..fend).ok_or_else(|| {
-                    ImportError::parse(path, At::Line(fa.line), format!("faces: cell {i} spans {face_start}..{fend}, outside the array"))
+                    ImportError::parse(
+                        path,
+                        At::Line(foa.line),
+                        format!(
+                            "DataArray 'faceoffsets' entry {i}: {cell} spans faces {face_start}..{fend}, outside the {} entries of 'faces'",
+                            fv.len()
+                        ),
+                    )
                 })?;
-                // Shift point entries of the stream by this piece's first point.
-                let mut at = 1usize;
-                let nf = stream.first().copied().unwrap_or(0.0) as usize;
-                let mut s: Vec<u32> = stream.iter().map(|&v| to_index(path, v, "faces", fa.line)).collect::<Result<_>>()?;
-                for _ in 0..nf {
-                    let k = *s.get(at).unwrap_or(&0) as usize;
-                    for v in s.iter_mut().skip(at + 1).take(k) {
-                        *v += base;
-                    }
-                    at += 1 + k;
-                }
-                cells.data.extend(s);
+                push_cell(&mut cells.data, &cell, stream, true, piece.n_points, base).map_err(|e| {
+                    ImportError::parse(path, At::Line(fa.line), format!("DataArray 'faces' entry {}: {}", face_start + e.entry, e.message))
+                })?;
                 face_start = fend;
             } else {
                 if let Some((_, fov)) = faceoffsets.as_ref() {
-                    if fov[i] >= 0.0 {
+                    if fov[i] >= 0.0 && fov[i] <= crate::dataset::MAX_ITEMS as f64 {
                         face_start = fov[i] as usize;
                     }
                 }
-                for &v in &conn[start..end] {
-                    cells.data.push(to_index(path, v, "connectivity", ca.line)? + base);
-                }
+                push_cell(&mut cells.data, &cell, &conn[start..end], false, piece.n_points, base).map_err(|e| {
+                    ImportError::parse(
+                        path,
+                        At::Line(ca.line),
+                        format!("DataArray 'connectivity' entry {}: {}", start + e.entry, e.message),
+                    )
+                })?;
             }
             cells.types.push(t);
             cells.offsets.push(cells.data.len());
             start = end;
+        }
+        if start != conn.len() {
+            return Err(ImportError::parse(
+                path,
+                At::Line(oa.line),
+                format!(
+                    "DataArray 'offsets'{}: the last cell ends at {start}, but 'connectivity' has {} entries",
+                    if several { format!(" of piece {pi}") } else { String::new() },
+                    conn.len()
+                ),
+            ));
         }
     }
     let counts: Vec<(usize, usize)> = file.pieces.iter().map(|p| (p.n_points, p.n_cells)).collect();
@@ -492,12 +632,9 @@ fn unstructured(path: &Path, bytes: &[u8], file: &XmlFile) -> Result<(RawGeometr
 fn structured(path: &Path, bytes: &[u8], file: &XmlFile) -> Result<(RawGeometry, Vec<RawArray>)> {
     let whole =
         file.whole_extent.or(file.pieces[0].extent).ok_or_else(|| ImportError::parse(path, At::Key("WholeExtent".into()), "missing"))?;
-    let dims = extent_dims(&whole);
+    let dims = checked_dims(&whole)
+        .ok_or_else(|| ImportError::parse(path, At::Key("WholeExtent".into()), format!("{whole:?} is empty or too large")))?;
     let exts: Vec<[i64; 6]> = file.pieces.iter().map(|p| p.extent.unwrap_or(whole)).collect();
-    let size = dims[0].checked_mul(dims[1]).and_then(|n| n.checked_mul(dims[2]));
-    if whole[1] < whole[0] || whole[3] < whole[2] || whole[5] < whole[4] || size.is_none_or(|n| n > crate::dataset::MAX_ITEMS) {
-        return Err(ImportError::parse(path, At::Key("WholeExtent".into()), format!("{whole:?} is empty or too large")));
-    }
     for (i, e) in exts.iter().enumerate() {
         if (0..3).any(|k| e[2 * k] < whole[2 * k] || e[2 * k + 1] > whole[2 * k + 1] || e[2 * k + 1] < e[2 * k]) {
             return Err(ImportError::parse(
@@ -509,6 +646,15 @@ fn structured(path: &Path, bytes: &[u8], file: &XmlFile) -> Result<(RawGeometry,
     }
     let n_points = |e: &[i64; 6]| extent_dims(e).iter().product::<usize>();
     let n_cells = |e: &[i64; 6]| extent_dims(e).iter().map(|&n| n.saturating_sub(1).max(1)).product::<usize>();
+    // Pieces tile the whole extent (sharing their boundary nodes): fewer nodes leave holes.
+    let covered: usize = exts.iter().map(n_points).sum();
+    if covered < n_points(&whole) {
+        return Err(ImportError::parse(
+            path,
+            At::Key("Piece.Extent".into()),
+            format!("the {} pieces hold {covered} points, fewer than the {} of the WholeExtent {whole:?}", exts.len(), n_points(&whole)),
+        ));
+    }
     let whole_cells = n_cells(&whole);
     let geometry = match file.kind.as_str() {
         "ImageData" => {
@@ -517,7 +663,7 @@ fn structured(path: &Path, bytes: &[u8], file: &XmlFile) -> Result<(RawGeometry,
             RawGeometry::Image { dims, origin: file.origin + direction * file.spacing.component_mul(&lo), spacing: file.spacing, direction }
         }
         "RectilinearGrid" => {
-            let mut lines: [Vec<f64>; 3] = std::array::from_fn(|k| vec![f64::NAN; dims[k]]);
+            let mut decoded = Vec::with_capacity(exts.len());
             for (pi, e) in exts.iter().enumerate() {
                 let coords: Vec<&XmlArray> = file.arrays.iter().filter(|a| a.piece == pi && a.section == Section::Coordinates).collect();
                 if coords.len() != 3 {
@@ -528,33 +674,42 @@ fn structured(path: &Path, bytes: &[u8], file: &XmlFile) -> Result<(RawGeometry,
                     ));
                 }
                 let pd = extent_dims(e);
+                let mut three = Vec::with_capacity(3);
                 for k in 0..3 {
-                    let v = file.values(path, bytes, coords[k], pd[k])?;
-                    for (i, x) in v.into_iter().enumerate() {
-                        lines[k][i + (e[2 * k] - whole[2 * k]) as usize] = x;
+                    three.push(file.values(path, bytes, coords[k], pd[k])?);
+                }
+                decoded.push(three);
+            }
+            let mut lines: [Vec<f64>; 3] = std::array::from_fn(|k| vec![f64::NAN; dims[k]]);
+            for (e, three) in exts.iter().zip(decoded) {
+                for (k, v) in three.into_iter().enumerate() {
+                    let shift = usize::try_from(e[2 * k] - whole[2 * k]).unwrap_or(0);
+                    for (x, slot) in v.into_iter().zip(lines[k].iter_mut().skip(shift)) {
+                        *slot = x;
                     }
                 }
             }
             RawGeometry::Rectilinear { lines }
         }
         _ => {
-            let mut pts = vec![0.0; 3 * n_points(&whole)];
+            let mut decoded = Vec::with_capacity(exts.len());
             for (pi, e) in exts.iter().enumerate() {
-                let pa = file
-                    .find(pi, Section::Points, None)
-                    .ok_or_else(|| ImportError::parse(path, At::Key("Points".into()), format!("piece {pi} has no points")))?;
-                let v = file.values(path, bytes, pa, n_points(e))?;
-                scatter(&whole, e, false, 3, &v, &mut pts);
+                decoded.push(piece_points(path, bytes, file, pi, n_points(e))?);
+            }
+            let mut pts = vec![0.0; 3 * n_points(&whole)];
+            for (e, v) in exts.iter().zip(&decoded) {
+                scatter(&whole, e, false, 3, v, &mut pts);
             }
             RawGeometry::Structured { dims, points: pts.chunks_exact(3).map(|c| Vec3::new(c[0], c[1], c[2])).collect() }
         }
     };
     let total = |at: Location| if at == Location::Cells { whole_cells } else { n_points(&whole) };
-    let place = |pi: usize, at: Location, comps: usize, v: &[f64], acc: &mut Vec<f64>| {
-        if acc.is_empty() {
-            acc.resize(total(at) * comps, f64::NAN);
+    let place = |at: Location, comps: usize, pieces: &[Vec<f64>]| {
+        let mut acc = vec![f64::NAN; total(at) * comps];
+        for (e, v) in exts.iter().zip(pieces) {
+            scatter(&whole, e, at == Location::Cells, comps, v, &mut acc);
         }
-        scatter(&whole, &exts[pi], at == Location::Cells, comps, v, acc);
+        acc
     };
     let arrays = data_arrays(
         path,
