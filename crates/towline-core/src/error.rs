@@ -17,7 +17,7 @@ pub enum TowlineError {
         rule: &'static str,
     },
     /// A state quantity became NaN or infinite.
-    #[error("{quantity} at node {node} became non-finite at t = {time:.6} s; {advice}")]
+    #[error("{quantity} at node {node} became non-finite at t = {time:.6} s")]
     NonFinite {
         /// Simulated time of the bad value (s).
         time: f64,
@@ -25,11 +25,9 @@ pub enum TowlineError {
         node: usize,
         /// Which quantity went bad (`position`, `velocity`, ...).
         quantity: &'static str,
-        /// What to try next.
-        advice: &'static str,
     },
     /// A state quantity grew past a physical bound: the integration is unstable.
-    #[error("{quantity} at node {node} ran away at t = {time:.6} s ({value:.4e} exceeds the limit {limit:.4e}); {advice}")]
+    #[error("{quantity} at node {node} ran away at t = {time:.6} s ({value:.4e} exceeds the limit {limit:.4e})")]
     Runaway {
         /// Simulated time (s).
         time: f64,
@@ -41,11 +39,9 @@ pub enum TowlineError {
         value: f64,
         /// The bound it passed.
         limit: f64,
-        /// What to try next.
-        advice: &'static str,
     },
     /// Newton's method in the implicit integrator failed even after step halving.
-    #[error("Newton iteration did not converge at t = {time:.6} s after {iterations} iterations (residual {residual:.3e} N); try a smaller time step")]
+    #[error("Newton iteration did not converge at t = {time:.6} s after {iterations} iterations (residual {residual:.3e} N)")]
     NewtonDiverged {
         /// Simulated time (s).
         time: f64,
@@ -63,6 +59,3 @@ pub enum TowlineError {
         residual: f64,
     },
 }
-
-/// Advice attached to divergence errors.
-pub const DIVERGENCE_ADVICE: &str = "reduce simulation.time_step (or use \"auto\") or switch to simulation.integrator = \"implicit\"";

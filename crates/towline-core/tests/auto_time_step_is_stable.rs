@@ -36,7 +36,8 @@ fn auto_step_is_stable_and_near_the_limit() {
             assert!(time > 0.0 && time <= 1.0);
             assert!(node <= 60);
             let msg = run_with(1.6 * dt).unwrap_err().to_string();
-            assert!(msg.contains("t = ") && msg.contains("node") && msg.contains("implicit"), "{msg}");
+            // When, where and what; the advice is the application's (it knows the scenario).
+            assert!(msg.contains("t = ") && msg.contains("node") && (msg.contains("ran away") || msg.contains("non-finite")), "{msg}");
         }
         other => panic!("1.6 × the automatic step should diverge, got {other:?}"),
     }

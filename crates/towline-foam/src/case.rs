@@ -11,8 +11,11 @@
 //! ```
 //!
 //! Files are written under a temporary name and renamed, so a case is never left half-written
-//! file by file. Writing into an existing towline case first removes what towline put there
-//! (and the results of earlier runs); any other non-empty directory is refused.
+//! file by file. Writing into an existing towline case first removes what towline put there:
+//! the files its manifest lists and the results of earlier runs (time folders, `processor*`,
+//! `postProcessing`, `log.*`, the mesh); other files in the folder survive. Any other non-empty
+//! folder is refused unless `force`, and then the case is written beside its files, refusing to
+//! replace any of them (docs/outputs.md).
 
 use crate::design::Design;
 use crate::error::{FoamError, Result};
@@ -50,14 +53,10 @@ pub struct CaseInfo {
     pub manifest: Manifest,
 }
 
-/// Writes `bytes` to `path` through a temporary file and a rename.
+/// Writes `bytes` to `path` through a uniquely named temporary and a rename (the project's one
+/// atomic-write helper).
 pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
-    if let Some(parent) = path.parent() {
-        std::fs::create_dir_all(parent).map_err(|e| FoamError::io(parent, e))?;
-    }
-    let tmp = path.with_extension("towline-tmp");
-    std::fs::write(&tmp, bytes).map_err(|e| FoamError::io(&tmp, e))?;
-    std::fs::rename(&tmp, path).map_err(|e| FoamError::io(path, e))
+    towline_io::output::write_atomic(path, bytes).map_err(|e| FoamError::io(path, e))
 }
 
 /// Whether a directory entry name is an OpenFOAM time directory (a number).
@@ -65,43 +64,125 @@ pub(crate) fn is_time_dir(name: &str) -> bool {
     name.parse::<f64>().is_ok()
 }
 
-/// Removes what towline writes and runs produce in a towline case; refuses other non-empty
-/// directories.
-fn prepare_dir(dir: &Path) -> Result<()> {
-    if !dir.exists() {
+/// What OpenFOAM's runs of a towline case write (under `towline foam run`): time folders,
+/// decomposition, post-processing, logs, the run markers and the mesh.
+fn is_run_output(rel: &str) -> bool {
+    let top = rel.split('/').next().unwrap_or(rel);
+    is_time_dir(top)
+        || top.starts_with("processor")
+        || top.starts_with("log.")
+        || [crate::runner::markers::DIR, "postProcessing", "0"].contains(&top)
+        || ["constant/polyMesh", "constant/extendedFeatureEdgeMesh"].contains(&rel)
+        || (rel.starts_with("constant/triSurface/") && rel.ends_with(".eMesh"))
+}
+
+/// Whether `dir` may receive a case (module docs), without touching it: a file is refused, and
+/// a non-empty folder that is not a towline case unless `force`.
+pub fn check_case_dir(dir: &Path, force: bool) -> Result<()> {
+    match std::fs::metadata(dir) {
+        Err(_) => Ok(()),
+        Ok(m) if !m.is_dir() => Err(FoamError::NotAFolder { path: dir.to_path_buf() }),
+        Ok(_) => {
+            let empty = std::fs::read_dir(dir).map_err(|e| FoamError::io(dir, e))?.next().is_none();
+            if empty || force || Manifest::read(dir).is_ok() {
+                Ok(())
+            } else {
+                Err(FoamError::DirectoryNotEmpty { dir: dir.to_path_buf() })
+            }
+        }
+    }
+}
+
+/// Prepares `dir` for the case files `files` (relative paths) under the results policy (module
+/// docs): creates it, clears an earlier towline case of what towline put there, or refuses.
+fn prepare_dir(dir: &Path, files: &[PathBuf], force: bool) -> Result<()> {
+    check_case_dir(dir, force)?;
+    if std::fs::metadata(dir).is_err() {
         return std::fs::create_dir_all(dir).map_err(|e| FoamError::io(dir, e));
     }
     let entries: Vec<_> = std::fs::read_dir(dir).map_err(|e| FoamError::io(dir, e))?.filter_map(|e| e.ok()).collect();
     if entries.is_empty() {
         return Ok(());
     }
-    if !dir.join(manifest::FILE).is_file() {
-        return Err(FoamError::DirectoryNotEmpty { dir: dir.to_path_buf() });
+    let Ok(old) = Manifest::read(dir) else {
+        // Beside someone else's files: never over one of them.
+        for rel in files.iter().map(|p| p.as_path()).chain([Path::new(manifest::FILE)]) {
+            if std::fs::symlink_metadata(dir.join(rel)).is_ok() {
+                return Err(FoamError::WouldReplace { path: dir.join(rel) });
+            }
+        }
+        return Ok(());
+    };
+    // towline's own: the files the earlier case wrote (all the writer can write, for manifests
+    // from before the list was kept), then the runs' outputs.
+    let mut ours: Vec<String> = old.files.clone();
+    if ours.is_empty() {
+        ours = KNOWN_FILES.iter().map(|f| f.to_string()).collect();
     }
-    for e in entries {
-        let name = e.file_name().to_string_lossy().to_string();
-        let ours = is_time_dir(&name)
-            || name.starts_with("processor")
-            || name.starts_with("log.")
-            || ["constant", "system", "0.orig", "postProcessing", crate::runner::markers::DIR, manifest::FILE].contains(&name.as_str());
-        if ours {
-            let p = e.path();
-            let r = if p.is_dir() { std::fs::remove_dir_all(&p) } else { std::fs::remove_file(&p) };
-            r.map_err(|err| FoamError::io(&p, err))?;
+    for rel in &ours {
+        remove(&dir.join(rel))?;
+    }
+    for top in entries {
+        let name = top.file_name().to_string_lossy().to_string();
+        if is_run_output(&name) {
+            remove(&top.path())?;
         }
     }
-    Ok(())
+    for rel in ["constant/polyMesh", "constant/extendedFeatureEdgeMesh"] {
+        remove(&dir.join(rel))?;
+    }
+    if let Ok(tri) = std::fs::read_dir(dir.join("constant/triSurface")) {
+        for e in tri.flatten() {
+            if is_run_output(&format!("constant/triSurface/{}", e.file_name().to_string_lossy())) {
+                remove(&e.path())?;
+            }
+        }
+    }
+    remove(&dir.join(manifest::FILE))
 }
 
-/// Writes a complete OpenFOAM case for `spec` into `dir` (module docs).
+/// Every file the writer can write, relative to the case.
+const KNOWN_FILES: &[&str] = &[
+    "system/blockMeshDict",
+    "system/surfaceFeatureExtractDict",
+    "system/snappyHexMeshDict",
+    "system/fvSchemes",
+    "system/fvSolution",
+    "system/controlDict",
+    "system/decomposeParDict",
+    "system/topoSetDict",
+    "constant/transportProperties",
+    "constant/turbulenceProperties",
+    "constant/SRFProperties",
+    "constant/fvOptions",
+    "constant/triSurface/vehicle.stl",
+    "0.orig/U",
+    "0.orig/Urel",
+    "0.orig/p",
+    "0.orig/k",
+    "0.orig/omega",
+    "0.orig/nut",
+];
+
+fn remove(path: &Path) -> Result<()> {
+    towline_io::output::temporary::remove_any(path).map_err(|e| FoamError::io(path, e))
+}
+
+/// Writes a complete OpenFOAM case for `spec` into `dir` (module docs); a non-empty folder that
+/// is not a towline case is refused.
 pub fn write_case(dir: &Path, spec: &CaseSpec) -> Result<CaseInfo> {
+    write_case_into(dir, spec, false)
+}
+
+/// [`write_case`]; with `force`, a folder of other files gets the case beside them (none of
+/// them is replaced: a clash is an error).
+pub fn write_case_into(dir: &Path, spec: &CaseSpec, force: bool) -> Result<CaseInfo> {
     spec.validate()?;
     let coarse =
         spec.vehicle.mesh(&Resolution::around(64)).ok_or_else(|| FoamError::spec("vehicle", spec.vehicle.name(), "has no surface"))?;
     let design = Design::new(spec, coarse.area())?;
     let mesh =
         spec.vehicle.mesh(&design.stl_resolution).ok_or_else(|| FoamError::spec("vehicle", spec.vehicle.name(), "has no surface"))?;
-    prepare_dir(dir)?;
 
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     let mut put = |rel: &str, text: String| files.push((PathBuf::from(rel), text.into_bytes()));
@@ -128,8 +209,10 @@ pub fn write_case(dir: &Path, spec: &CaseSpec) -> Result<CaseInfo> {
     for (name, text) in fields::initial_fields(&design) {
         put(&format!("0.orig/{name}"), text);
     }
-    let manifest = Manifest::of(&design);
+    let mut manifest = Manifest::of(&design);
     files.push((PathBuf::from(format!("constant/triSurface/{}", snappy::STL)), mesh.to_binary_stl(&header)));
+    manifest.files = files.iter().map(|(p, _)| p.to_string_lossy().into_owned()).collect();
+    prepare_dir(dir, &files.iter().map(|(p, _)| p.clone()).collect::<Vec<_>>(), force)?;
     for (rel, bytes) in &files {
         write_atomic(&dir.join(rel), bytes)?;
     }

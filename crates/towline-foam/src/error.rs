@@ -18,10 +18,24 @@ pub enum FoamError {
 
     /// The case directory exists, is not empty and is not a towline case, so towline will not
     /// write into it (it would have to delete files it did not create).
-    #[error("{dir}: the directory is not empty and holds no towline-case.json; choose a new or empty directory")]
+    #[error("{dir}: the folder holds files towline did not write (no towline-case.json); choose a new or empty folder, or give --force to write the case beside them (none of them is replaced)")]
     DirectoryNotEmpty {
         /// The directory.
         dir: PathBuf,
+    },
+
+    /// The case folder given is a file.
+    #[error("{path}: is a file, not a folder; an OpenFOAM case is a folder")]
+    NotAFolder {
+        /// The path.
+        path: PathBuf,
+    },
+
+    /// Writing the case beside someone else's files would replace one of them.
+    #[error("{path}: exists and was not written by towline; the case is not written over it (move it away or choose another folder)")]
+    WouldReplace {
+        /// The file that would be replaced.
+        path: PathBuf,
     },
 
     /// The directory is not a case written by [`crate::write_case`].

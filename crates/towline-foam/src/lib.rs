@@ -31,7 +31,7 @@ pub mod spec;
 pub mod steps;
 pub mod writers;
 
-pub use case::{write_case, CaseInfo};
+pub use case::{check_case_dir, write_case, write_case_into, CaseInfo};
 pub use error::{FoamError, Result};
 pub use manifest::Manifest;
 pub use read::forces::{read_force_history, read_forces, ForceHistory, Forces};

@@ -203,6 +203,10 @@ pub struct Manifest {
     pub sampled_fields: Vec<String>,
     /// The run's steps for `ranks` (name and command line).
     pub steps: Vec<(String, Vec<String>)>,
+    /// The files [`crate::write_case`] wrote, relative to the case (the manifest aside): what a
+    /// later `write_case` into the same folder may replace.
+    #[serde(default)]
+    pub files: Vec<String>,
 }
 
 /// Components, with −0 written as 0.
@@ -291,6 +295,7 @@ impl Manifest {
                 .collect(),
             sampled_fields: crate::writers::functions::sampled_fields(d),
             steps: Vec::new(),
+            files: Vec::new(),
         };
         m.steps = crate::steps::plan(&m, s.ranks).iter().map(|st| (st.name.clone(), st.command_line())).collect();
         m

@@ -9,5 +9,5 @@ pub mod error;
 pub mod output;
 pub mod scenario;
 
-pub use error::ScenarioError;
+pub use error::{OutputError, ScenarioError};
 pub use scenario::Scenario;

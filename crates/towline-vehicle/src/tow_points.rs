@@ -5,6 +5,7 @@
 //! point (xp, yp, zp) is (xp − 1.293, yp, zp + 0.254). Point 11 is printed as (1.96, 0, 0),
 //! ahead of the bow; SPEC §1 reads it as (−1.96, 0, 0), between points 10 and 12.
 
+use towline_core::surface::Surface;
 use towline_core::Vec3;
 
 /// Offset from the paper's Table 2 frame to the body frame S, m.
@@ -37,6 +38,55 @@ pub fn preset(name: &str) -> Option<Vec3> {
     name.strip_prefix("paper-")?.parse().ok().and_then(paper_point)
 }
 
+/// A tow point checked against the vehicle's surface.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Placement {
+    /// The tow point used, body frame, m.
+    pub point: Vec3,
+    /// How far a paper preset inside the sail was lifted onto its top, m (0 otherwise).
+    pub lifted: f64,
+}
+
+/// A tow point that lies inside the vehicle.
+#[derive(Debug, Clone, PartialEq)]
+pub struct InsideVehicle {
+    /// How deep inside, m.
+    pub depth: f64,
+}
+
+impl std::fmt::Display for InsideVehicle {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "lies {:.4} m inside the vehicle surface; a tow point must be on or outside the vehicle", self.depth)
+    }
+}
+
+/// Checks tow point `point` (written as `label`) against `surface`. A point outside or on the
+/// surface (within 1 µm) is used as it is. The paper's points 1–3 lie 18–22 mm below the top
+/// of the Groves sail (the paper's sail is evidently a little lower): a `paper-*` preset inside
+/// the vehicle is lifted straight up onto its surface, and [`Placement::lifted`] says by how
+/// much. Any other point inside is an error.
+pub fn place(surface: &dyn Surface, label: &str, point: Vec3) -> Result<Placement, InsideVehicle> {
+    let d = surface.query(&point).distance;
+    // (A distance that overflowed belongs to a point far outside.)
+    if d >= -1e-6 || !d.is_finite() {
+        return Ok(Placement { point, lifted: 0.0 });
+    }
+    if !label.starts_with("paper-") {
+        return Err(InsideVehicle { depth: -d });
+    }
+    // Bisection on the height: inside at `lo`, outside at `hi`.
+    let (mut lo, mut hi) = (point.z, point.z + 0.1);
+    for _ in 0..60 {
+        let mid = 0.5 * (lo + hi);
+        if surface.query(&Vec3::new(point.x, point.y, mid)).distance < 0.0 {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    Ok(Placement { point: Vec3::new(point.x, point.y, hi), lifted: hi - point.z })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -48,5 +98,19 @@ mod tests {
         let p11 = preset("paper-11").unwrap();
         assert!((p11 - Vec3::new(-3.253, 0.0, 0.254)).norm() < 1e-12);
         assert!(preset("paper-0").is_none() && preset("paper-13").is_none() && preset("bow").is_none());
+    }
+
+    #[test]
+    fn paper_points_inside_the_sail_are_lifted_onto_it_and_others_inside_are_refused() {
+        let sail = crate::vehicle::VehicleModel::SuboffAff8.surface().unwrap();
+        for k in 1..=3 {
+            let p = place(sail.as_ref(), &format!("paper-{k}"), paper_point(k).unwrap()).unwrap();
+            assert!(p.lifted > 0.015 && p.lifted < 0.025, "paper-{k}: {}", p.lifted);
+            assert!(sail.query(&p.point).distance.abs() < 1e-6);
+        }
+        let p6 = place(sail.as_ref(), "paper-6", paper_point(6).unwrap()).unwrap();
+        assert_eq!(p6.lifted, 0.0);
+        let e = place(sail.as_ref(), "[-1.0, 0, 0]", Vec3::new(-1.0, 0.0, 0.0)).unwrap_err();
+        assert!((e.depth - 0.254).abs() < 0.01, "{e}");
     }
 }

@@ -42,6 +42,11 @@ impl VehicleModel {
         }
     }
 
+    /// Whether the model has a surface (every model but `"none"`).
+    pub fn has_surface(&self) -> bool {
+        !matches!(self, Self::None)
+    }
+
     /// The surface for contact and clearance queries (body frame), if the model has one.
     pub fn surface(&self) -> Option<Box<dyn Surface>> {
         match self {

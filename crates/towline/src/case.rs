@@ -3,7 +3,7 @@
 
 use crate::Failure;
 use std::sync::Arc;
-use towline_core::cable::{Cable, EndCondition};
+use towline_core::cable::Cable;
 use towline_core::flow::{FlowField, UniformFlow};
 use towline_core::forces::contact::{Contact, ContactParameters};
 use towline_core::kinematics::{FixedMotion, Motion, StraightMotion};
@@ -62,7 +62,9 @@ pub fn build_motion_for(s: &Scenario) -> Result<Arc<dyn Motion>, Failure> {
 /// The vehicle's prescribed motion; parameter errors are bad input naming `vehicle.motion`.
 fn build_motion(s: &Scenario) -> Result<Box<dyn Motion>, Failure> {
     let speed = s.vehicle.speed;
-    let bad = |e: &dyn std::fmt::Display| Failure::BadInput(format!("{}: key `vehicle.motion`: {e}", s.source));
+    let bad = |e: &dyn std::fmt::Display| {
+        Failure::BadInput(s.invalid("vehicle.motion", format!("type = \"{}\"", s.vehicle.motion.name()), e).to_string())
+    };
     Ok(match &s.vehicle.motion {
         MotionKind::Fixed => Box::new(FixedMotion),
         MotionKind::Straight => Box::new(StraightMotion { speed }),
@@ -81,9 +83,10 @@ fn build_motion(s: &Scenario) -> Result<Box<dyn Motion>, Failure> {
             let options = PhaseOptions { blend_time: *blend_time, ..PhaseOptions::default() };
             Box::new(PhasedMotion::with_options(list, s.simulation.duration + 1.0, options).map_err(|e| bad(&e))?)
         }
-        MotionKind::Table { path } => {
-            Box::new(TableMotion::from_path(path).map_err(|e| Failure::BadInput(format!("{}: key `vehicle.motion.path`: {e}", s.source)))?)
-        }
+        MotionKind::Table { path } => Box::new(
+            TableMotion::from_path(path)
+                .map_err(|e| Failure::BadInput(s.invalid("vehicle.motion.path", format!("\"{}\"", path.display()), e).to_string()))?,
+        ),
     })
 }
 
@@ -100,10 +103,9 @@ pub fn suboff_flow(s: &Scenario, motion: &dyn Motion) -> Result<SuboffFlow, Fail
         VehicleModel::SuboffAff8 => true,
         VehicleModel::SuboffAff1 => false,
         VehicleModel::None => {
-            return Err(Failure::BadInput(format!(
-                "{}: key `flow.model` = \"suboff\": needs vehicle.model = \"suboff-aff1\" or \"suboff-aff8\"",
-                s.source
-            )))
+            return Err(Failure::BadInput(
+                s.invalid("flow.model", "\"suboff\"", "needs vehicle.model = \"suboff-aff1\" or \"suboff-aff8\"").to_string(),
+            ))
         }
     };
     let (velocity, angular_velocity) = body_state(s, motion);
@@ -127,7 +129,7 @@ pub fn suboff_flow(s: &Scenario, motion: &dyn Motion) -> Result<SuboffFlow, Fail
     };
     eprintln!("towline: computing the SUBOFF flow field (potential flow, boundary layer, wakes, propeller; a few seconds)");
     SuboffFlow::new(velocity, angular_velocity, &options).map_err(|e| match e {
-        SuboffFlowError::State(m) => Failure::BadInput(format!("{}: key `vehicle.speed` = {}: {m}", s.source, s.vehicle.speed)),
+        SuboffFlowError::State(m) => Failure::BadInput(s.invalid("vehicle.speed", s.vehicle.speed, m).to_string()),
         other => Failure::RunFailed(format!("the SUBOFF flow model failed: {other}")),
     })
 }
@@ -137,14 +139,18 @@ pub fn suboff_flow(s: &Scenario, motion: &dyn Motion) -> Result<SuboffFlow, Fail
 /// that state's undisturbed onset.
 pub fn imported_flow(s: &Scenario, motion: &dyn Motion) -> Result<ImportedField, Failure> {
     let Some(spec) = &s.flow.import else {
-        return Err(Failure::BadInput(format!("{}: key `flow.model`: an imported field needs flow.case or flow.path", s.source)));
+        return Err(Failure::BadInput(
+            s.invalid("flow.model", s.flow.model.name(), "an imported field needs flow.case or flow.path").to_string(),
+        ));
     };
     let key = if s.flow.model == FlowModel::OpenFoam { "case" } else { "path" };
-    let bad = |e: &dyn std::fmt::Display| Failure::BadInput(format!("{}: key `flow.{key}` = \"{}\": {e}", s.source, spec.path.display()));
+    let bad = |e: &dyn std::fmt::Display| {
+        Failure::BadInput(s.invalid(&format!("flow.{key}"), format!("\"{}\"", spec.path.display()), e).to_string())
+    };
     let source = match s.flow.model {
         FlowModel::OpenFoam => ImportSource::OpenFoam {
             case: spec.path.clone(),
-            time: spec.time.parse().map_err(|e| Failure::BadInput(format!("{}: key `flow.time` = \"{}\": {e}", s.source, spec.time)))?,
+            time: spec.time.parse().map_err(|e| Failure::BadInput(s.invalid("flow.time", format!("\"{}\"", spec.time), e).to_string()))?,
         },
         FlowModel::Vtk => ImportSource::Vtk { path: spec.path.clone() },
         _ => ImportSource::Csv { path: spec.path.clone() },
@@ -180,11 +186,7 @@ pub fn build(s: &Scenario) -> Result<Case, Failure> {
 /// Assembles a scenario's problem with an already computed SUBOFF flow (a sweep over tow points
 /// shares one vehicle state's field), or computes it when `shared` is None.
 pub fn build_with(s: &Scenario, shared: Option<Arc<SuboffFlow>>) -> Result<Case, Failure> {
-    let end = match s.anchor {
-        Some(a) => EndCondition::Anchored(a),
-        None => EndCondition::Free,
-    };
-    let cable = Cable::new(s.cable, s.end_body, s.segments, end).map_err(|e| Failure::BadInput(format!("{}: {e}", s.source)))?;
+    let cable = s.cable().map_err(|e| Failure::BadInput(e.to_string()))?;
     let motion: Arc<dyn Motion> = build_motion(s)?.into();
     let suboff = match s.flow.model {
         FlowModel::Suboff => match shared {
@@ -212,47 +214,14 @@ pub fn build_with(s: &Scenario, shared: Option<Arc<SuboffFlow>>) -> Result<Case,
         flow = match towline_import::AlongCable::new(flow, stations, order) {
             Some(f) => Box::new(f),
             None => {
-                return Err(Failure::BadInput(format!(
-                    "{}: key `flow.lagrange_stations` = {stations}: needs at least 2 stations and flow.lagrange_order below it",
-                    s.source
-                )))
+                return Err(Failure::BadInput(
+                    s.invalid("flow.lagrange_stations", stations, "needs at least 2 stations and flow.lagrange_order below it").to_string(),
+                ))
             }
         };
     }
     let surface = s.vehicle.model.surface();
-    let mut tow_point = s.vehicle.tow_point;
-    if let Some(surf) = &surface {
-        let d = surf.query(&tow_point).distance;
-        if d < -1e-6 && s.vehicle.tow_point_label.starts_with("paper-") {
-            // The paper's points 1-3 sit 18-22 mm below the top of our (Groves) sail: the
-            // paper's sail is evidently a little lower. Lift them onto the sail's top.
-            let (mut lo, mut hi) = (tow_point.z, tow_point.z + 0.1);
-            for _ in 0..60 {
-                let mid = 0.5 * (lo + hi);
-                if surf.query(&Vec3::new(tow_point.x, tow_point.y, mid)).distance < 0.0 {
-                    lo = mid;
-                } else {
-                    hi = mid;
-                }
-            }
-            eprintln!(
-                "towline: note: {} lies {:.1} mm inside the {} surface; placed on its top at z = {:.4} m",
-                s.vehicle.tow_point_label,
-                -1e3 * d,
-                s.vehicle.model.name(),
-                hi
-            );
-            tow_point.z = hi;
-        } else if d < -1e-6 {
-            return Err(Failure::BadInput(format!(
-                "{}: key `vehicle.tow_point` = {}: lies {:.4} m inside the {} surface; a tow point must be on or outside the vehicle",
-                s.source,
-                s.vehicle.tow_point_label,
-                -d,
-                s.vehicle.model.name()
-            )));
-        }
-    }
+    let tow_point = s.vehicle.tow_point;
     let contact = (surface.is_some() && s.contact.enabled).then_some(s.contact.parameters);
     Ok(Case { cable, flow, motion, suboff, imported, surface, contact, tow_point })
 }

@@ -63,6 +63,10 @@ pub struct FoamCaseArgs {
     /// Override a scenario key, e.g. --set vehicle.speed=3.05.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md):
+    /// towline then writes beside them and replaces only its own files.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `towline foam run DIR [--np N] [--fresh]`
@@ -107,6 +111,10 @@ pub struct FlowSampleArgs {
     /// Override a scenario key.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md):
+    /// towline then writes beside them and replaces only its own files.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `towline flow export SCENARIO --out F.vti|F.vtu [--spacing H]`
@@ -123,6 +131,10 @@ pub struct FlowExportArgs {
     /// Override a scenario key.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md):
+    /// towline then writes beside them and replaces only its own files.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `towline flow forces SCENARIO`
@@ -147,6 +159,10 @@ pub struct GeometryArgs {
     /// The default 128 puts AFF-1's volume and area within 0.05% of the analytic values.
     #[arg(long, default_value_t = 128)]
     pub resolution: usize,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md):
+    /// towline then writes beside them and replaces only its own files.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `towline sweep [SCENARIO] --out DIR [--tow-point P]... [--set KEY=VALUE]...`
@@ -166,6 +182,10 @@ pub struct SweepArgs {
     /// Print only the final line.
     #[arg(long)]
     pub quiet: bool,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md):
+    /// towline then writes beside them and replaces only its own files.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `towline run [SCENARIO] [--out DIR] [--set KEY=VALUE]...`
@@ -173,7 +193,9 @@ pub struct SweepArgs {
 pub struct RunArgs {
     /// Scenario file (TOML). Without it, the bundled default scenario runs.
     pub scenario: Option<PathBuf>,
-    /// Output folder (default: out/<scenario name>).
+    /// Output folder (default: out/<scenario name>): a new folder or an earlier towline result;
+    /// a folder of other files is refused unless --force. A failed run never replaces complete
+    /// results: its partial ones go to <DIR>.partial.
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Override a scenario key, e.g. --set simulation.integrator=rk4 --set cable.segments=40.
@@ -182,4 +204,8 @@ pub struct RunArgs {
     /// Do not show the progress bar.
     #[arg(long)]
     pub quiet: bool,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md):
+    /// towline then writes beside them and replaces only its own files.
+    #[arg(long)]
+    pub force: bool,
 }

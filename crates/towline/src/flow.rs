@@ -3,14 +3,19 @@
 
 use crate::case;
 use crate::cli::{FlowCommand, FlowExportArgs, FlowForcesArgs, FlowSampleArgs};
+use crate::outputs::{load_scenario, output_failure, say_notes};
 use crate::Failure;
-use std::fmt::Write;
+use std::io::Write;
 use std::path::Path;
 use std::sync::Arc;
 use towline_core::surface::Surface;
 use towline_core::Vec3;
 use towline_flow::body_frame::{BodyField, Onset};
+use towline_io::output::{towline_flow_sample, towline_vtk_xml, OutputFile, FLOW_SAMPLE_HEADER, VTK_XML_MARK};
 use towline_io::scenario::{FlowModel, Scenario};
+
+/// The most grid points `towline flow export` writes (about 0.6 GB of VTK text at 5·10⁶).
+pub const MAX_EXPORT_POINTS: usize = 5_000_000;
 
 /// Runs a `flow` subcommand.
 pub fn run(cmd: &FlowCommand) -> Result<(), Failure> {
@@ -55,7 +60,7 @@ impl RelativeFlow {
 }
 
 fn load(path: &Path, set: &[String]) -> Result<Scenario, Failure> {
-    Scenario::from_file(&path.to_string_lossy(), set).map_err(|e| Failure::BadInput(e.to_string()))
+    load_scenario(Some(path), set)
 }
 
 /// Builds the relative flow of a scenario.
@@ -72,9 +77,9 @@ pub fn relative_flow(s: &Scenario) -> Result<RelativeFlow, Failure> {
 
 fn sample(a: &FlowSampleArgs) -> Result<(), Failure> {
     let s = load(&a.scenario, &a.set)?;
-    let flow = relative_flow(&s)?;
     let file = a.points.display().to_string();
     let bad = |m: String| Failure::BadInput(format!("{file}: {m}"));
+    // The points are read, and the output checked, before the flow field is built.
     let mut reader =
         csv::ReaderBuilder::new().trim(csv::Trim::All).comment(Some(b'#')).from_path(&a.points).map_err(|e| bad(e.to_string()))?;
     let headers = reader.headers().map_err(|e| bad(e.to_string()))?.clone();
@@ -82,36 +87,63 @@ fn sample(a: &FlowSampleArgs) -> Result<(), Failure> {
     let (Some(ix), Some(iy), Some(iz)) = (col("x"), col("y"), col("z")) else {
         return Err(bad(format!("needs columns x,y,z (body frame, m); found {:?}", headers.iter().collect::<Vec<_>>())));
     };
-    // `outside`: 1 where an imported CFD field has no data and the free stream is given instead.
-    let mut out = String::from("x,y,z,u,v,w,cp,inside,outside\n");
+    let mut points = Vec::new();
     for (row, rec) in reader.records().enumerate() {
         let rec = rec.map_err(|e| bad(e.to_string()))?;
-        let line = row + 2;
+        let line = rec.position().map_or(row + 2, |p| p.line() as usize);
         let get = |i: usize, name: &str| -> Result<f64, Failure> {
             let v = rec.get(i).unwrap_or("");
             let x: f64 = v.parse().map_err(|_| bad(format!("line {line}, column `{name}`: `{v}` is not a number")))?;
-            if x.is_finite() {
+            if x.is_nan() {
+                Err(bad(format!("line {line}, column `{name}`: the value is NaN")))
+            } else if x.is_finite() {
                 Ok(x)
             } else {
                 Err(bad(format!("line {line}, column `{name}`: {v} is not finite")))
             }
         };
-        let p = Vec3::new(get(ix, "x")?, get(iy, "y")?, get(iz, "z")?);
-        let (u, inside) = flow.at(&p);
-        let outside = flow.imported.as_ref().is_some_and(|f| !inside && !f.contains(&p));
-        let _ = writeln!(out, "{},{},{},{},{},{},{},{},{}", p.x, p.y, p.z, u.x, u.y, u.z, flow.cp(&u), u8::from(inside), u8::from(outside));
+        points.push(Vec3::new(get(ix, "x")?, get(iy, "y")?, get(iz, "z")?));
     }
-    write_atomically(&a.out, out.as_bytes())
-}
-
-fn write_atomically(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
-    let io = |e: std::io::Error| Failure::RunFailed(format!("cannot write {}: {e}", path.display()));
-    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(io)?;
+    if points.is_empty() {
+        return Err(bad("the header is followed by no points".to_string()));
     }
-    let tmp = path.with_extension("tmp");
-    std::fs::write(&tmp, bytes).map_err(io)?;
-    std::fs::rename(&tmp, path).map_err(io)
+    let out = OutputFile::prepare(&a.out, a.force, towline_flow_sample, &[("--points", &a.points), ("SCENARIO", &a.scenario)])
+        .map_err(output_failure)?;
+    say_notes(out.notes());
+    let flow = relative_flow(&s)?;
+    // `outside`: 1 where an imported CFD field has no data and the free stream is given instead.
+    let mut text = String::from(FLOW_SAMPLE_HEADER);
+    let mut outside_count = 0usize;
+    for p in &points {
+        let (u, inside) = flow.at(p);
+        let outside = flow.imported.as_ref().is_some_and(|f| !inside && !f.contains(p));
+        outside_count += usize::from(outside);
+        text.push_str(&format!(
+            "{},{},{},{},{},{},{},{},{}\n",
+            p.x,
+            p.y,
+            p.z,
+            u.x,
+            u.y,
+            u.z,
+            flow.cp(&u),
+            u8::from(inside),
+            u8::from(outside)
+        ));
+    }
+    if let Some(f) = &flow.imported {
+        let share = outside_count as f64 / points.len() as f64;
+        if share > 0.01 {
+            eprintln!(
+                "towline: warning: {outside_count} of the {} points ({:.1}%) lie outside the imported field's data and got the undisturbed stream (column `outside`): {}",
+                points.len(),
+                100.0 * share,
+                case::describe_import(f)
+            );
+        }
+    }
+    out.write_and_commit(text.as_bytes()).map_err(output_failure)?;
+    Ok(())
 }
 
 fn export(a: &FlowExportArgs) -> Result<(), Failure> {
@@ -121,20 +153,27 @@ fn export(a: &FlowExportArgs) -> Result<(), Failure> {
         return Err(Failure::BadInput(format!("--out {}: must end in .vti (image data) or .vtu (unstructured grid)", a.out.display())));
     }
     if !(a.spacing.is_finite() && a.spacing >= 0.005) {
-        return Err(Failure::BadInput(format!("--spacing = {}: must be at least 0.005 m", a.spacing)));
+        return Err(Failure::BadInput(format!("--spacing {}: must be at least 0.005 m", a.spacing)));
     }
-    let flow = relative_flow(&s)?;
     // A box from 0.5 m ahead of the nose to 3 m behind the tail, ±1 m across.
     let h = a.spacing;
     let (x0, x1) = (-4.356 - 3.0, 0.5);
     let (nx, ny, nz) = (((x1 - x0) / h).round() as usize + 1, (2.0 / h).round() as usize + 1, (2.0 / h).round() as usize + 1);
-    if nx * ny * nz > 20_000_000 {
-        return Err(Failure::BadInput(format!("--spacing = {h}: gives {} points; the limit is 2e7", nx * ny * nz)));
+    let n = nx * ny * nz;
+    if n > MAX_EXPORT_POINTS {
+        return Err(Failure::BadInput(format!(
+            "--spacing {h}: gives {nx} × {ny} × {nz} = {n} points; the limit is {MAX_EXPORT_POINTS} (a spacing of at least {:.3} m)",
+            h * (n as f64 / MAX_EXPORT_POINTS as f64).cbrt()
+        )));
     }
+    let mut out = OutputFile::prepare(&a.out, a.force, towline_vtk_xml, &[("SCENARIO", &a.scenario)]).map_err(output_failure)?;
+    say_notes(out.notes());
+    let flow = relative_flow(&s)?;
     let origin = Vec3::new(x0, -1.0, -1.0);
     let point = |i: usize, j: usize, k: usize| origin + Vec3::new(i as f64, j as f64, k as f64) * h;
-    let mut vel = Vec::with_capacity(nx * ny * nz);
-    let mut inside = Vec::with_capacity(nx * ny * nz);
+    let bar = crate::progress::Progress::count(n as u64, "sampling the flow", false);
+    let mut vel = Vec::with_capacity(n);
+    let mut inside = Vec::with_capacity(n);
     for k in 0..nz {
         for j in 0..ny {
             for i in 0..nx {
@@ -142,125 +181,171 @@ fn export(a: &FlowExportArgs) -> Result<(), Failure> {
                 vel.push(u);
                 inside.push(ins);
             }
+            bar.advance(nx as u64);
         }
     }
-    let idx = |i: usize, j: usize, k: usize| i + nx * (j + ny * k);
-    // Vorticity by central differences on the grid (one-sided at the box faces).
-    let diff = |i: usize, n: usize| {
-        if i == 0 {
-            (0, 1, 1.0)
-        } else if i + 1 == n {
-            (n - 2, n - 1, 1.0)
+    bar.finish();
+    let grid = ExportGrid { nx, ny, nz, h, origin };
+    let vort = grid.vorticity(&vel);
+    let write = |w: &mut dyn Write| -> std::io::Result<()> {
+        if ext == "vti" {
+            write_vti(w, &grid, &vel, &vort, &inside, &flow)
         } else {
-            (i - 1, i + 1, 2.0)
+            write_vtu(w, &grid, &vel, &vort, &inside, &flow)
         }
     };
-    let mut text = String::with_capacity(nx * ny * nz * 120);
-    let mut vort = Vec::with_capacity(nx * ny * nz);
+    let io = |e: std::io::Error| Failure::RunFailed(format!("cannot write {}: {e}", a.out.display()));
+    write(out.writer()).map_err(io)?;
+    out.commit().map_err(output_failure)?;
+    println!("{}: {nx} × {ny} × {nz} points at {h} m spacing", a.out.display());
+    Ok(())
+}
+
+/// The export's regular grid: `nx × ny × nz` points `h` apart from `origin` (body frame, m).
+struct ExportGrid {
+    nx: usize,
+    ny: usize,
+    nz: usize,
+    h: f64,
+    origin: Vec3,
+}
+
+impl ExportGrid {
+    fn idx(&self, i: usize, j: usize, k: usize) -> usize {
+        i + self.nx * (j + self.ny * k)
+    }
+
+    /// Vorticity by central differences on the grid (one-sided at the box faces), 1/s.
+    fn vorticity(&self, vel: &[Vec3]) -> Vec<Vec3> {
+        let diff = |i: usize, n: usize| {
+            if i == 0 {
+                (0, 1, 1.0)
+            } else if i + 1 == n {
+                (n - 2, n - 1, 1.0)
+            } else {
+                (i - 1, i + 1, 2.0)
+            }
+        };
+        let h = self.h;
+        let mut vort = Vec::with_capacity(vel.len());
+        for k in 0..self.nz {
+            for j in 0..self.ny {
+                for i in 0..self.nx {
+                    let (a0, a1, fa) = diff(i, self.nx);
+                    let (b0, b1, fb) = diff(j, self.ny);
+                    let (c0, c1, fc) = diff(k, self.nz);
+                    let dx = (vel[self.idx(a1, j, k)] - vel[self.idx(a0, j, k)]) / (fa * h);
+                    let dy = (vel[self.idx(i, b1, k)] - vel[self.idx(i, b0, k)]) / (fb * h);
+                    let dz = (vel[self.idx(i, j, c1)] - vel[self.idx(i, j, c0)]) / (fc * h);
+                    vort.push(Vec3::new(dy.z - dz.y, dz.x - dx.z, dx.y - dy.x));
+                }
+            }
+        }
+        vort
+    }
+}
+
+/// The XML declaration and towline's mark (so a later export recognises the file as towline's).
+fn vtk_head(w: &mut dyn Write) -> std::io::Result<()> {
+    writeln!(w, "<?xml version=\"1.0\"?>")?;
+    writeln!(w, "{VTK_XML_MARK} flow export {} -->", env!("CARGO_PKG_VERSION"))
+}
+
+fn point_data(w: &mut dyn Write, vel: &[Vec3], vort: &[Vec3], inside: &[bool], flow: &RelativeFlow) -> std::io::Result<()> {
+    w.write_all(b"      <PointData Vectors=\"velocity\" Scalars=\"cp\">\n        <DataArray type=\"Float32\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n")?;
+    for u in vel {
+        writeln!(w, "{} {} {}", u.x as f32, u.y as f32, u.z as f32)?;
+    }
+    w.write_all(
+        b"        </DataArray>\n        <DataArray type=\"Float32\" Name=\"vorticity\" NumberOfComponents=\"3\" format=\"ascii\">\n",
+    )?;
+    for o in vort {
+        writeln!(w, "{} {} {}", o.x as f32, o.y as f32, o.z as f32)?;
+    }
+    w.write_all(b"        </DataArray>\n        <DataArray type=\"Float32\" Name=\"cp\" format=\"ascii\">\n")?;
+    for u in vel {
+        writeln!(w, "{}", flow.cp(u) as f32)?;
+    }
+    w.write_all(b"        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"inside\" format=\"ascii\">\n")?;
+    for b in inside {
+        writeln!(w, "{}", u8::from(*b))?;
+    }
+    w.write_all(b"        </DataArray>\n      </PointData>\n")
+}
+
+fn write_vti(w: &mut dyn Write, g: &ExportGrid, vel: &[Vec3], vort: &[Vec3], inside: &[bool], flow: &RelativeFlow) -> std::io::Result<()> {
+    let (ex, ey, ez) = (g.nx - 1, g.ny - 1, g.nz - 1);
+    let h = g.h;
+    vtk_head(w)?;
+    writeln!(w, "<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">")?;
+    writeln!(
+        w,
+        "  <ImageData WholeExtent=\"0 {ex} 0 {ey} 0 {ez}\" Origin=\"{} {} {}\" Spacing=\"{h} {h} {h}\">",
+        g.origin.x, g.origin.y, g.origin.z
+    )?;
+    writeln!(w, "    <Piece Extent=\"0 {ex} 0 {ey} 0 {ez}\">")?;
+    point_data(w, vel, vort, inside, flow)?;
+    w.write_all(b"    </Piece>\n  </ImageData>\n</VTKFile>\n")
+}
+
+fn write_vtu(w: &mut dyn Write, g: &ExportGrid, vel: &[Vec3], vort: &[Vec3], inside: &[bool], flow: &RelativeFlow) -> std::io::Result<()> {
+    let (nx, ny, nz) = (g.nx, g.ny, g.nz);
+    let n = nx * ny * nz;
+    let cells = (nx - 1) * (ny - 1) * (nz - 1);
+    vtk_head(w)?;
+    writeln!(w, "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <UnstructuredGrid>")?;
+    writeln!(w, "    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{cells}\">")?;
+    w.write_all(b"      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n")?;
     for k in 0..nz {
         for j in 0..ny {
             for i in 0..nx {
-                let (a0, a1, fa) = diff(i, nx);
-                let (b0, b1, fb) = diff(j, ny);
-                let (c0, c1, fc) = diff(k, nz);
-                let dx = (vel[idx(a1, j, k)] - vel[idx(a0, j, k)]) / (fa * h);
-                let dy = (vel[idx(i, b1, k)] - vel[idx(i, b0, k)]) / (fb * h);
-                let dz = (vel[idx(i, j, c1)] - vel[idx(i, j, c0)]) / (fc * h);
-                vort.push(Vec3::new(dy.z - dz.y, dz.x - dx.z, dx.y - dy.x));
+                let p = g.origin + Vec3::new(i as f64, j as f64, k as f64) * g.h;
+                writeln!(w, "{} {} {}", p.x, p.y, p.z)?;
             }
         }
     }
-    let n = nx * ny * nz;
-    let arrays = |text: &mut String| {
-        text.push_str("      <PointData Vectors=\"velocity\" Scalars=\"cp\">\n        <DataArray type=\"Float32\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-        for u in &vel {
-            let _ = writeln!(text, "{} {} {}", u.x as f32, u.y as f32, u.z as f32);
-        }
-        text.push_str(
-            "        </DataArray>\n        <DataArray type=\"Float32\" Name=\"vorticity\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-        );
-        for w in &vort {
-            let _ = writeln!(text, "{} {} {}", w.x as f32, w.y as f32, w.z as f32);
-        }
-        text.push_str("        </DataArray>\n        <DataArray type=\"Float32\" Name=\"cp\" format=\"ascii\">\n");
-        for u in &vel {
-            let _ = writeln!(text, "{}", flow.cp(u) as f32);
-        }
-        text.push_str("        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"inside\" format=\"ascii\">\n");
-        for b in &inside {
-            let _ = writeln!(text, "{}", u8::from(*b));
-        }
-        text.push_str("        </DataArray>\n      </PointData>\n");
-    };
-    if ext == "vti" {
-        let _ = write!(
-            text,
-            "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <ImageData WholeExtent=\"0 {} 0 {} 0 {}\" Origin=\"{} {} {}\" Spacing=\"{h} {h} {h}\">\n    <Piece Extent=\"0 {} 0 {} 0 {}\">\n",
-            nx - 1,
-            ny - 1,
-            nz - 1,
-            origin.x,
-            origin.y,
-            origin.z,
-            nx - 1,
-            ny - 1,
-            nz - 1
-        );
-        arrays(&mut text);
-        text.push_str("    </Piece>\n  </ImageData>\n</VTKFile>\n");
-    } else {
-        let cells = (nx - 1) * (ny - 1) * (nz - 1);
-        let _ = write!(text, "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"{n}\" NumberOfCells=\"{cells}\">\n      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-        for k in 0..nz {
-            for j in 0..ny {
-                for i in 0..nx {
-                    let p = point(i, j, k);
-                    let _ = writeln!(text, "{} {} {}", p.x, p.y, p.z);
-                }
+    w.write_all(b"        </DataArray>\n      </Points>\n      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n")?;
+    for k in 0..nz - 1 {
+        for j in 0..ny - 1 {
+            for i in 0..nx - 1 {
+                writeln!(
+                    w,
+                    "{} {} {} {} {} {} {} {}",
+                    g.idx(i, j, k),
+                    g.idx(i + 1, j, k),
+                    g.idx(i, j + 1, k),
+                    g.idx(i + 1, j + 1, k),
+                    g.idx(i, j, k + 1),
+                    g.idx(i + 1, j, k + 1),
+                    g.idx(i, j + 1, k + 1),
+                    g.idx(i + 1, j + 1, k + 1)
+                )?;
             }
         }
-        text.push_str("        </DataArray>\n      </Points>\n      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-        for k in 0..nz - 1 {
-            for j in 0..ny - 1 {
-                for i in 0..nx - 1 {
-                    let _ = writeln!(
-                        text,
-                        "{} {} {} {} {} {} {} {}",
-                        idx(i, j, k),
-                        idx(i + 1, j, k),
-                        idx(i, j + 1, k),
-                        idx(i + 1, j + 1, k),
-                        idx(i, j, k + 1),
-                        idx(i + 1, j, k + 1),
-                        idx(i, j + 1, k + 1),
-                        idx(i + 1, j + 1, k + 1)
-                    );
-                }
-            }
-        }
-        text.push_str("        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-        for c in 1..=cells {
-            let _ = writeln!(text, "{}", 8 * c);
-        }
-        text.push_str("        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-        for _ in 0..cells {
-            text.push_str("11\n");
-        }
-        text.push_str("        </DataArray>\n      </Cells>\n");
-        arrays(&mut text);
-        text.push_str("    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
     }
-    write_atomically(&a.out, text.as_bytes())?;
-    println!("{}: {nx} × {ny} × {nz} points at {h} m spacing", a.out.display());
-    Ok(())
+    w.write_all(b"        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n")?;
+    for c in 1..=cells {
+        writeln!(w, "{}", 8 * c)?;
+    }
+    w.write_all(b"        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n")?;
+    for _ in 0..cells {
+        w.write_all(b"11\n")?;
+    }
+    w.write_all(b"        </DataArray>\n      </Cells>\n")?;
+    point_data(w, vel, vort, inside, flow)?;
+    w.write_all(b"    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n")
 }
 
 fn forces(a: &FlowForcesArgs) -> Result<(), Failure> {
     let s = load(&a.scenario, &a.set)?;
     if s.flow.model == FlowModel::Uniform {
         return Err(Failure::BadInput(format!(
-            "{}: key `flow.model` = \"uniform\": a uniform stream does not model the flow about the vehicle, so it has no resistance; use flow.model = \"suboff\"",
-            s.source
+            "{}",
+            s.invalid(
+                "flow.model",
+                "\"uniform\"",
+                "a uniform stream does not model the flow about the vehicle, so it has no resistance; use flow.model = \"suboff\""
+            )
         )));
     }
     if s.flow.model == FlowModel::OpenFoam {
@@ -281,9 +366,15 @@ fn forces(a: &FlowForcesArgs) -> Result<(), Failure> {
     }
     if matches!(s.flow.model, FlowModel::Vtk | FlowModel::Csv) {
         return Err(Failure::BadInput(format!(
-            "{}: key `flow.model`: a {} velocity field carries no vehicle forces; use \"openfoam\" (its forces function object) or \"suboff\"",
-            s.source,
-            if s.flow.model == FlowModel::Vtk { "VTK" } else { "CSV" }
+            "{}",
+            s.invalid(
+                "flow.model",
+                s.flow.model.name(),
+                format!(
+                    "a {} velocity field carries no vehicle forces; use \"openfoam\" (its forces function object) or \"suboff\"",
+                    if s.flow.model == FlowModel::Vtk { "VTK" } else { "CSV" }
+                )
+            )
         )));
     }
     let motion = case::build_motion_for(&s)?;

@@ -23,9 +23,11 @@ pub fn run(cmd: &FoamCommand) -> Result<(), Failure> {
 
 fn failure(e: FoamError) -> Failure {
     match e {
-        FoamError::InvalidSpec { .. } | FoamError::DirectoryNotEmpty { .. } | FoamError::NotACase { .. } => {
-            Failure::BadInput(e.to_string())
-        }
+        FoamError::InvalidSpec { .. }
+        | FoamError::DirectoryNotEmpty { .. }
+        | FoamError::NotAFolder { .. }
+        | FoamError::WouldReplace { .. }
+        | FoamError::NotACase { .. } => Failure::BadInput(e.to_string()),
         other => Failure::RunFailed(other.to_string()),
     }
 }
@@ -37,10 +39,9 @@ pub fn case_spec(s: &Scenario, cells: usize, np: usize, iterations: Option<usize
     let vehicle = match s.vehicle.model {
         VehicleModel::SuboffAff1 | VehicleModel::SuboffAff8 => s.vehicle.model,
         VehicleModel::None => {
-            return Err(Failure::BadInput(format!(
-                "{}: key `vehicle.model` = \"none\": an OpenFOAM case needs a vehicle (\"suboff-aff1\" or \"suboff-aff8\")",
-                s.source
-            )))
+            return Err(Failure::BadInput(
+                s.invalid("vehicle.model", "\"none\"", "an OpenFOAM case needs a vehicle (\"suboff-aff1\" or \"suboff-aff8\")").to_string(),
+            ))
         }
     };
     let motion = case::build_motion_for(s)?;
@@ -83,18 +84,16 @@ pub fn case_spec(s: &Scenario, cells: usize, np: usize, iterations: Option<usize
         spec.controls.relax_u = spec.controls.relax_u.min(0.7);
         spec.controls.relax_turbulence = spec.controls.relax_turbulence.min(0.5);
     }
-    spec.validate().map_err(|e| Failure::BadInput(format!("{}: {e}", s.source)))?;
+    spec.validate().map_err(|e| Failure::BadInput(format!("{}: {e}", s.origin("vehicle"))))?;
     Ok(spec)
 }
 
 fn write(a: &FoamCaseArgs) -> Result<(), Failure> {
-    let s = match &a.scenario {
-        Some(p) => Scenario::from_file(&p.to_string_lossy(), &a.set),
-        None => Scenario::default_with(&a.set),
-    }
-    .map_err(|e| Failure::BadInput(e.to_string()))?;
+    let s = crate::outputs::load_scenario(a.scenario.as_deref(), &a.set)?;
+    // The folder is checked before the propeller's thrust is computed (a flow-model run).
+    towline_foam::check_case_dir(&a.out, a.force).map_err(failure)?;
     let spec = case_spec(&s, a.cells, a.np, a.iterations)?;
-    let info = towline_foam::write_case(&a.out, &spec).map_err(failure)?;
+    let info = towline_foam::write_case_into(&a.out, &spec, a.force).map_err(failure)?;
     println!(
         "{}: OpenFOAM case for {} at {:.3} m/s written to {} ({}, about {} cells{}); next: towline foam run {}{}",
         s.name,

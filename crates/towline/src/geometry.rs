@@ -1,9 +1,16 @@
 //! `towline geometry`: the vehicle's surface as STL.
 
 use crate::cli::GeometryArgs;
+use crate::outputs::{output_failure, say_notes};
 use crate::Failure;
+use towline_io::output::{towline_stl, OutputFile};
 use towline_vehicle::geometry::suboff::triangulate::Resolution;
 use towline_vehicle::vehicle::VehicleModel;
+
+/// The least `--resolution`.
+pub const MIN_RESOLUTION: usize = 16;
+/// The largest `--resolution` (about 7.5 million triangles, 375 MB, some 20 s).
+pub const MAX_RESOLUTION: usize = 1024;
 
 /// Runs the `geometry` command.
 pub fn run(args: &GeometryArgs) -> Result<(), Failure> {
@@ -16,19 +23,18 @@ pub fn run(args: &GeometryArgs) -> Result<(), Failure> {
         }
         Some(m) => m,
     };
-    if !(16..=4096).contains(&args.resolution) {
-        return Err(Failure::BadInput(format!("--resolution = {}: must be from 16 to 4096", args.resolution)));
+    let n = args.resolution;
+    if !(MIN_RESOLUTION..=MAX_RESOLUTION).contains(&n) || !n.is_multiple_of(4) {
+        return Err(Failure::BadInput(format!(
+            "--resolution {n}: must be a multiple of 4 from {MIN_RESOLUTION} to {MAX_RESOLUTION} (vertices around the hull; {MAX_RESOLUTION} gives about 7.5 million triangles, a 375 MB file)"
+        )));
     }
-    let mesh = model.mesh(&Resolution::around(args.resolution)).expect("SUBOFF models have a mesh");
+    let out = OutputFile::prepare(&args.stl, args.force, towline_stl, &[]).map_err(output_failure)?;
+    say_notes(out.notes());
+    let mesh = model.mesh(&Resolution::around(n)).ok_or_else(|| Failure::BadInput(format!("{}: has no surface", model.name())))?;
     mesh.check_closed().map_err(|e| Failure::RunFailed(format!("the triangulation is not closed ({e:?}); please report this")))?;
     let bytes = mesh.to_binary_stl(&format!("towline {} body frame, m", model.name()));
-    let tmp = args.stl.with_extension("stl.tmp");
-    let io = |e: std::io::Error| Failure::RunFailed(format!("cannot write {}: {e}", args.stl.display()));
-    if let Some(dir) = args.stl.parent().filter(|d| !d.as_os_str().is_empty()) {
-        std::fs::create_dir_all(dir).map_err(io)?;
-    }
-    std::fs::write(&tmp, &bytes).map_err(io)?;
-    std::fs::rename(&tmp, &args.stl).map_err(io)?;
+    out.write_and_commit(&bytes).map_err(output_failure)?;
     println!(
         "{}: {} triangles, {} vertices, volume {:.5} m3, area {:.4} m2, closed and outward-oriented; written to {}",
         model.name(),

@@ -1,13 +1,15 @@
 //! `towline`: towed cables in the flow field of the vehicle that tows them.
 //!
 //! Exit codes: 0 success, 1 a run failed (diverged, did not converge, could not write), 2 bad
-//! input (the message names the file, key, value and rule).
+//! input (the message names the file, key, value and rule), 130 interrupted (SIGINT/SIGTERM;
+//! unfinished outputs removed).
 
 mod case;
 mod cli;
 mod flow;
 mod foam;
 mod geometry;
+mod outputs;
 mod progress;
 mod run;
 mod sweep;
@@ -26,6 +28,13 @@ pub enum Failure {
 
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
+    // Ctrl-C or SIGTERM: remove this process's unfinished outputs (staging folders, temporary
+    // files) before exiting, so an interrupted command leaves nothing behind (docs/outputs.md).
+    let _ = ctrlc::set_handler(|| {
+        let removed = towline_io::output::temporary::remove_unfinished();
+        eprintln!("towline: interrupted; {} unfinished output(s) removed, nothing written", removed.len());
+        std::process::exit(130);
+    });
     let result = match args.command {
         cli::Command::Run(r) => run::run(&r),
         cli::Command::Sweep(a) => sweep::run(&a),

@@ -34,3 +34,35 @@ impl Progress {
         self.bar.finish_and_clear();
     }
 }
+
+/// A progress bar over a count of work items, with an ETA (hidden when stderr is not a
+/// terminal, or when `quiet`).
+pub struct Count {
+    bar: ProgressBar,
+}
+
+impl Progress {
+    /// A bar over `total` items of `what`.
+    pub fn count(total: u64, what: &str, quiet: bool) -> Count {
+        let bar =
+            ProgressBar::with_draw_target(Some(total), if quiet { ProgressDrawTarget::hidden() } else { ProgressDrawTarget::stderr() });
+        bar.set_style(
+            ProgressStyle::with_template("{spinner} [{elapsed_precise}] {bar:40} {pos}/{len} {msg} (eta {eta})")
+                .unwrap_or_else(|_| ProgressStyle::default_bar()),
+        );
+        bar.set_message(what.to_string());
+        Count { bar }
+    }
+}
+
+impl Count {
+    /// `n` more items done.
+    pub fn advance(&self, n: u64) {
+        self.bar.inc(n);
+    }
+
+    /// Removes the bar.
+    pub fn finish(&self) {
+        self.bar.finish_and_clear();
+    }
+}

@@ -2,9 +2,10 @@
 
 use crate::case;
 use crate::cli::RunArgs;
+use crate::outputs::{load_scenario, output_failure, say_notes};
 use crate::progress::Progress;
 use crate::Failure;
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 use towline_core::cable::{CableState, EndCondition};
 use towline_core::energy::energies;
@@ -13,19 +14,25 @@ use towline_core::simulation::{self, RunParameters, RunReport};
 use towline_core::statics::{seed, solve_steady, SteadyParameters};
 use towline_core::system::{CableSystem, Workspace};
 use towline_core::{TowlineError, Vec3};
-use towline_io::output::{self, Frame, RunError, StagedDir, Summary, TimeseriesRow};
+use towline_io::output::{self, Frame, ResultState, ResultsDir, RunError, Summary, TimeseriesRow};
 use towline_io::scenario::{InitialShape, Scenario, TimeStep};
+
+/// The top-level entries a run writes into its results folder.
+pub const RUN_ENTRIES: &[&str] = &["summary.json", "final_shape.csv", "timeseries.csv", "final_shape.svg", "cable.pvd", "cable"];
 
 /// Runs the `run` command.
 pub fn run(args: &RunArgs) -> Result<(), Failure> {
-    let scenario = match &args.scenario {
-        Some(p) => Scenario::from_file(&p.to_string_lossy(), &args.set),
-        None => Scenario::default_with(&args.set),
-    }
-    .map_err(|e| Failure::BadInput(e.to_string()))?;
-    let case = case::build(&scenario)?;
+    let scenario = load_scenario(args.scenario.as_deref(), &args.set)?;
     let out_dir = args.out.clone().unwrap_or_else(|| PathBuf::from("out").join(&scenario.name));
-    let done = simulate(&scenario, &case, &out_dir, args.quiet)?;
+    // The destination is checked, and its staging folder made, before any work.
+    let results = ResultsDir::prepare(&out_dir, "run", RUN_ENTRIES, args.force).map_err(output_failure)?;
+    say_notes(results.notes());
+    let case = case::build(&scenario)?;
+    let done = simulate(&scenario, &case, args.quiet)?;
+    write_outputs(results.staging(), &scenario, &done).map_err(Failure::RunFailed)?;
+    let state = if done.error.is_some() { ResultState::Partial } else { ResultState::Complete };
+    let committed = results.commit(state).map_err(output_failure)?;
+    let dir = committed.dir.display();
     let summary = &done.summary;
     match done.error {
         None => {
@@ -41,20 +48,55 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
                 summary.steps,
                 done.time_step,
                 summary.wall_time_s,
-                done.dir.display()
+                dir
             );
             Ok(())
         }
-        Some(e) => Err(Failure::RunFailed(format!("{e}. Partial results (summary.json has \"partial\": true) in {}", done.dir.display()))),
+        Some(e) => {
+            let kept = committed.kept.map_or(String::new(), |k| format!("; the complete results in {} were kept", k.display()));
+            Err(Failure::RunFailed(format!(
+                "{e}; {}. Partial results (summary.json has \"partial\": true) in {dir}{kept}",
+                advice(&scenario, &case, done.time_step)
+            )))
+        }
     }
 }
 
-/// A finished simulation: its summary, where its results are, and the error that stopped it.
+/// What to try after a divergence, for this run's integrator and step.
+pub fn advice(s: &Scenario, case: &case::Case, dt: f64) -> String {
+    let contact = case.contact.as_ref();
+    let rk4 = step_size::rk4_auto(&case.cable, &s.environment, contact);
+    match (s.simulation.integrator, s.simulation.time_step) {
+        (IntegratorKind::Rk4, TimeStep::Fixed(_)) if dt > rk4 * 1.0001 => format!(
+            "the fixed time_step {dt:.3e} s is above RK4's stability limit for this cable (about {rk4:.3e} s): use simulation.time_step = \"auto\" or simulation.integrator = \"implicit\""
+        ),
+        (IntegratorKind::Rk4, TimeStep::Fixed(_)) => format!(
+            "the fixed time_step {dt:.3e} s is within RK4's axial stability limit ({rk4:.3e} s), so the flow or contact forcing is stiffer: try a smaller step such as {:.1e} s or simulation.integrator = \"implicit\"",
+            dt / 4.0
+        ),
+        (IntegratorKind::Rk4, TimeStep::Auto) => format!(
+            "RK4 diverged at its automatic step {dt:.3e} s, so the flow or contact forcing is stiffer than the axial rule covers: try simulation.integrator = \"implicit\" or a fixed simulation.time_step such as {:.1e} s",
+            dt / 4.0
+        ),
+        (IntegratorKind::Implicit, TimeStep::Fixed(_)) => format!(
+            "try a smaller fixed simulation.time_step than {dt:.3e} s, such as {:.1e} s, or simulation.integrator = \"rk4\" (explicit, at its automatic step {rk4:.2e} s)",
+            dt / 10.0
+        ),
+        (IntegratorKind::Implicit, TimeStep::Auto) => format!(
+            "the implicit integrator failed at its automatic step {dt:.3e} s: try a fixed simulation.time_step such as {:.1e} s, or simulation.integrator = \"rk4\" (at its automatic step {rk4:.2e} s); check the cable and end-body parameters too",
+            dt / 10.0
+        ),
+    }
+}
+
+/// A finished simulation, in memory: its summary, records, and the error that stopped it.
 pub struct Simulated {
     /// The run's summary (also in summary.json).
     pub summary: Summary,
-    /// The results folder.
-    pub dir: PathBuf,
+    /// The recorded frames and time-series rows.
+    recorder: Recorder,
+    /// Unstretched segment length, m.
+    segment_length: f64,
     /// The time step, s.
     pub time_step: f64,
     /// The error that stopped the run early, if any (the results are then partial).
@@ -63,8 +105,8 @@ pub struct Simulated {
     pub shape_body: Vec<Vec3>,
 }
 
-/// Simulates `scenario` on its assembled `case` and writes the results into `out_dir`.
-pub fn simulate(scenario: &Scenario, case: &case::Case, out_dir: &std::path::Path, quiet: bool) -> Result<Simulated, Failure> {
+/// Simulates `scenario` on its assembled `case`; nothing is written.
+pub fn simulate(scenario: &Scenario, case: &case::Case, quiet: bool) -> Result<Simulated, Failure> {
     let system = CableSystem {
         cable: &case.cable,
         env: scenario.environment,
@@ -74,13 +116,7 @@ pub fn simulate(scenario: &Scenario, case: &case::Case, out_dir: &std::path::Pat
         contact: case.contact(),
     };
     let sim = &scenario.simulation;
-    let dt = match (sim.time_step, sim.integrator) {
-        (TimeStep::Fixed(dt), _) => dt,
-        (TimeStep::Auto, IntegratorKind::Rk4) => {
-            step_size::rk4_auto(&case.cable, &scenario.environment, system.contact.as_ref().map(|c| &c.parameters))
-        }
-        (TimeStep::Auto, IntegratorKind::Implicit) => step_size::implicit_auto(sim.output_interval),
-    };
+    let dt = scenario.time_step(&case.cable);
     let started = Instant::now();
     let mut state = initial_state(&system, scenario)?;
     let static_iterations = match scenario.initial {
@@ -143,11 +179,25 @@ pub fn simulate(scenario: &Scenario, case: &case::Case, out_dir: &std::path::Pat
     if let Some(f) = &case.imported {
         summary.flow_outside_samples = Some(f.outside_count());
         summary.flow_source = Some(case::describe_import(f));
+        // The share of the cable outside the field's data, over the recorded frames.
+        let (outside, all) = recorder
+            .frames
+            .iter()
+            .flat_map(|fr| &fr.body_positions)
+            .fold((0usize, 0usize), |(o, a), p| (o + usize::from(!f.contains(p)), a + 1));
+        let share = outside as f64 / all.max(1) as f64;
+        summary.flow_outside_fraction = Some(share);
+        if share > 0.01 {
+            eprintln!(
+                "towline: warning: {:.1}% of the cable's node positions (over the recorded frames) lie outside the imported field's data and got the undisturbed stream instead: {}",
+                100.0 * share,
+                case::describe_import(f)
+            );
+        }
     }
-    let dir = write_outputs(out_dir, scenario, &case.cable.segment_length, &recorder, &summary)?;
     let pose = system.motion.pose(state.time);
     let shape_body = state.positions.iter().map(|x| pose.to_body(x)).collect();
-    Ok(Simulated { summary, dir, time_step: dt, error, shape_body })
+    Ok(Simulated { summary, recorder, segment_length: case.cable.segment_length, time_step: dt, error, shape_body })
 }
 
 fn initial_state(system: &CableSystem, scenario: &Scenario) -> Result<CableState, Failure> {
@@ -250,6 +300,7 @@ fn summarise(
         min_clearance: None,
         attached_length: None,
         flow_outside_samples: None,
+        flow_outside_fraction: None,
         flow_source: None,
         stretched_length: state.stretched_length(),
         steady: error.is_none() && simulation::is_steady(system, state, scenario.simulation.steady_tolerance),
@@ -293,23 +344,35 @@ fn run_error(e: &TowlineError) -> RunError {
     RunError { message: e.to_string(), time, node, quantity }
 }
 
-fn write_outputs(dir: &std::path::Path, scenario: &Scenario, l0: &f64, rec: &Recorder, summary: &Summary) -> Result<PathBuf, Failure> {
-    let io = |e: std::io::Error| Failure::RunFailed(format!("cannot write results to {}: {e}", dir.display()));
-    let stage = StagedDir::new(dir).map_err(io)?;
+/// Writes a simulation's result files into folder `dir` (a staging folder, or a sweep's
+/// per-tow-point folder inside one) and marks it as towline's.
+pub fn write_outputs(dir: &Path, scenario: &Scenario, done: &Simulated) -> Result<(), String> {
+    let io = |name: &str| {
+        let path = dir.join(name);
+        move |e: std::io::Error| format!("cannot write {}: {e}", path.display())
+    };
+    let put = |name: &str, contents: &[u8]| -> Result<(), String> {
+        let path = dir.join(name);
+        if let Some(parent) = path.parent() {
+            std::fs::create_dir_all(parent).map_err(io(name))?;
+        }
+        std::fs::write(&path, contents).map_err(io(name))
+    };
+    let (rec, summary, l0) = (&done.recorder, &done.summary, done.segment_length);
     let last = rec.frames.last().expect("the initial frame is always recorded");
-    stage.write("final_shape.csv", output::write_final_shape(last, *l0).as_bytes()).map_err(io)?;
-    stage.write("timeseries.csv", output::write_timeseries(&rec.rows).as_bytes()).map_err(io)?;
+    put("final_shape.csv", output::write_final_shape(last, l0).as_bytes())?;
+    put("timeseries.csv", output::write_timeseries(&rec.rows).as_bytes())?;
     if scenario.simulation.vtk {
         for (name, contents) in output::write_pvd_series(&rec.frames) {
-            stage.write(&name, contents.as_bytes()).map_err(io)?;
+            put(&name, contents.as_bytes())?;
         }
     }
     let title = format!("{} at t = {:.2} s{}", scenario.name, last.time, if summary.partial { " (partial)" } else { "" });
     let outlines = scenario.vehicle.model.outlines();
-    let svg = output::final_shape_svg(last, *l0, &title, outlines.as_ref())
-        .map_err(|e| Failure::RunFailed(format!("cannot draw final_shape.svg: {e}")))?;
-    stage.write("final_shape.svg", svg.as_bytes()).map_err(io)?;
-    let json = serde_json::to_string_pretty(summary).map_err(|e| Failure::RunFailed(e.to_string()))?;
-    stage.write("summary.json", json.as_bytes()).map_err(io)?;
-    stage.commit().map_err(io)
+    let svg = output::final_shape_svg(last, l0, &title, outlines.as_ref()).map_err(|e| format!("cannot draw final_shape.svg: {e}"))?;
+    put("final_shape.svg", svg.as_bytes())?;
+    let json = serde_json::to_string_pretty(summary).map_err(|e| e.to_string())?;
+    put("summary.json", json.as_bytes())?;
+    let state = if summary.partial { ResultState::Partial } else { ResultState::Complete };
+    output::mark_folder(dir, "run", state).map_err(io(output::MARKER))
 }

@@ -6,9 +6,10 @@
 //! attached length, tension, steadiness) and `OUT/sweep.svg` (every final shape over the hull).
 
 use crate::cli::SweepArgs;
+use crate::outputs::{load_scenario, output_failure, say_notes};
 use crate::{case, run, Failure};
 use std::sync::Arc;
-use towline_io::output::{sweep_shapes_svg, StagedDir};
+use towline_io::output::{sweep_shapes_svg, ResultState, ResultsDir};
 use towline_io::scenario::{FlowModel, Scenario};
 
 /// The twelve tow points of the paper's Table 2.
@@ -19,11 +20,7 @@ pub fn paper_points() -> Vec<String> {
 fn load(args: &SweepArgs, extra: &[String]) -> Result<Scenario, Failure> {
     let mut set = args.set.clone();
     set.extend_from_slice(extra);
-    match &args.scenario {
-        Some(p) => Scenario::from_file(&p.to_string_lossy(), &set),
-        None => Scenario::default_with(&set),
-    }
-    .map_err(|e| Failure::BadInput(e.to_string()))
+    load_scenario(args.scenario.as_deref(), &set)
 }
 
 /// A folder name for a tow point label (`[x, y, z]` lists become `point-<k>`).
@@ -41,6 +38,11 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
     // Every tow point's scenario is read (and checked) before anything runs or is written.
     let scenarios: Vec<Scenario> = points.iter().map(|p| load(args, &[format!("vehicle.tow_point={p}")])).collect::<Result<_, _>>()?;
     let first = &scenarios[0];
+    let folders: Vec<String> = points.iter().enumerate().map(|(k, p)| folder(p, k)).collect();
+    let mut entries: Vec<&str> = vec!["sweep.csv", "sweep.svg"];
+    entries.extend(folders.iter().map(String::as_str));
+    let staged = ResultsDir::prepare(&args.out, "sweep", &entries, args.force).map_err(output_failure)?;
+    say_notes(staged.notes());
     let shared = match first.flow.model {
         FlowModel::Suboff => {
             let motion = case::build_motion_for(first)?;
@@ -49,15 +51,14 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         _ => None,
     };
     let cases: Vec<case::Case> = scenarios.iter().map(|s| case::build_with(s, shared.clone())).collect::<Result<_, _>>()?;
-    let staged = StagedDir::new(&args.out).map_err(|e| Failure::RunFailed(format!("cannot create {}: {e}", args.out.display())))?;
     let mut table = String::from(
         "tow_point,xb,yb,zb,cable_angle_deg,lateral_deviation_deg,min_clearance,attached_length,tow_tension,steady,partial,wall_time_s\n",
     );
     let mut shapes = Vec::new();
     let mut failed = Vec::new();
     for (k, ((label, s), c)) in points.iter().zip(&scenarios).zip(&cases).enumerate() {
-        let dir = staged.path(&folder(label, k));
-        let done = run::simulate(s, c, &dir, true)?;
+        let done = run::simulate(s, c, true)?;
+        run::write_outputs(&staged.path(&folders[k]), s, &done).map_err(Failure::RunFailed)?;
         let m = &done.summary;
         let opt = |v: Option<f64>| v.map_or(String::new(), |x| format!("{x:.6}"));
         let name = if label.contains(',') { format!("\"{label}\"") } else { label.clone() };
@@ -90,13 +91,15 @@ pub fn run(args: &SweepArgs) -> Result<(), Failure> {
         }
         shapes.push((label.clone(), done.shape_body.iter().map(|p| [p.x, p.y, p.z]).collect()));
     }
-    staged.write("sweep.csv", table.as_bytes()).map_err(|e| Failure::RunFailed(e.to_string()))?;
+    staged.write("sweep.csv", table.as_bytes()).map_err(output_failure)?;
     let title = format!("{}: final cable shapes from {} tow points", first.name, points.len());
     match sweep_shapes_svg(&shapes, &title, first.vehicle.model.outlines().as_ref()) {
-        Ok(svg) => staged.write("sweep.svg", svg.as_bytes()).map_err(|e| Failure::RunFailed(e.to_string()))?,
+        Ok(svg) => staged.write("sweep.svg", svg.as_bytes()).map_err(output_failure)?,
         Err(e) => eprintln!("towline: note: no sweep plot: {e}"),
     }
-    let dir = staged.commit().map_err(|e| Failure::RunFailed(e.to_string()))?;
+    // A sweep with a failed run is partial: it never replaces a complete sweep.
+    let state = if failed.is_empty() { ResultState::Complete } else { ResultState::Partial };
+    let dir = staged.commit(state).map_err(output_failure)?.dir;
     println!("{}: {} tow points; table in {}", first.name, points.len(), dir.join("sweep.csv").display());
     if failed.is_empty() {
         Ok(())

@@ -165,3 +165,43 @@ fn lagrange_coupling_along_the_cable_approximates_the_field_at_every_node() {
     assert_eq!(o.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&o.stderr).contains("flow.lagrange_order"));
 }
+
+#[test]
+fn a_field_whose_data_cannot_cover_the_cable_is_bad_input() {
+    // One point, or fifty copies of it: every sample would fall outside (a uniform stream).
+    let dir = scratch("csv-degenerate");
+    std::fs::write(dir.join("one.csv"), "x,y,z,u,v,w\n-1,0,0,-4,0,0\n").unwrap();
+    let same: String = std::iter::once("x,y,z,u,v,w\n".to_string()).chain((0..50).map(|_| "-1,0,0,-4,0,0\n".to_string())).collect();
+    std::fs::write(dir.join("same.csv"), same).unwrap();
+    for (file, expect) in [("one.csv", "1 distinct point"), ("same.csv", "all 50 points are the same")] {
+        let sc = scenario(&dir, &format!("model = \"csv\"\npath = \"{file}\""));
+        let out = dir.join("run");
+        let o = towline(&["run", sc.to_str().unwrap(), "--quiet", "--out", out.to_str().unwrap()]);
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{err}");
+        assert!(err.contains(file) && err.contains(expect) && err.contains("flow.path"), "{err}");
+        assert!(!out.exists());
+    }
+}
+
+#[test]
+fn a_run_mostly_outside_the_imported_data_warns_with_the_share() {
+    // The field covers the first metre behind the tow point; the 6 m cable lies mostly beyond.
+    let dir = scratch("csv-outside");
+    cloud(&dir.join("field.csv"), [-1.0, -0.5, -0.5], [0.5, 0.5, 0.5], 0.25, [-4.0, 0.0, 0.0]);
+    let sc = scenario(&dir, "model = \"csv\"\npath = \"field.csv\"");
+    let out = dir.join("run");
+    let o = towline(&["run", sc.to_str().unwrap(), "--quiet", "--out", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success(), "{err}");
+    let share = summary(&out)["flow_outside_fraction"].as_f64().unwrap();
+    // Nodes at s > 1 m (50 of 61) lie outside; the end node drifts little.
+    assert!((share - 50.0 / 61.0).abs() < 0.02, "{share}");
+    assert!(err.contains("warning") && err.contains(&format!("{:.1}%", 100.0 * share)) && err.contains("field.csv"), "{err}");
+    // A field covering the whole cable gives no warning.
+    cloud(&dir.join("field.csv"), [-8.0, -1.0, -1.0], [1.0, 1.0, 1.0], 0.25, [-4.0, 0.0, 0.0]);
+    let o = towline(&["run", sc.to_str().unwrap(), "--quiet", "--out", out.to_str().unwrap()]);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(o.status.success() && !err.contains("warning"), "{err}");
+    assert_eq!(summary(&out)["flow_outside_fraction"].as_f64(), Some(0.0));
+}

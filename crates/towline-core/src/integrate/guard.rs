@@ -3,7 +3,7 @@
 //! pitfall 8), so physical bounds are checked too.
 
 use crate::cable::CableState;
-use crate::error::{TowlineError, DIVERGENCE_ADVICE};
+use crate::error::TowlineError;
 
 /// Bounds beyond which a state counts as diverged.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -44,10 +44,10 @@ impl DivergenceLimits {
         let time = state.time;
         for (node, (x, v)) in state.positions.iter().zip(&state.velocities).enumerate() {
             if !x.iter().all(|c| c.is_finite()) {
-                return Err(TowlineError::NonFinite { time, node, quantity: "position", advice: DIVERGENCE_ADVICE });
+                return Err(TowlineError::NonFinite { time, node, quantity: "position" });
             }
             if !v.iter().all(|c| c.is_finite()) {
-                return Err(TowlineError::NonFinite { time, node, quantity: "velocity", advice: DIVERGENCE_ADVICE });
+                return Err(TowlineError::NonFinite { time, node, quantity: "velocity" });
             }
         }
         let v0 = state.velocities[0];
@@ -60,7 +60,6 @@ impl DivergenceLimits {
                     quantity: "speed relative to the tow point (m/s)",
                     value: s,
                     limit: self.max_relative_speed,
-                    advice: DIVERGENCE_ADVICE,
                 });
             }
         }
@@ -73,7 +72,6 @@ impl DivergenceLimits {
                     quantity: "strain of the segment ending at this node",
                     value: strain,
                     limit: self.max_strain,
-                    advice: DIVERGENCE_ADVICE,
                 });
             }
         }

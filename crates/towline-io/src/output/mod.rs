@@ -1,15 +1,23 @@
-//! Result files of `towline run` (SPEC §6), written into a staging folder that replaces the
-//! output folder in one rename: a failed or killed run never leaves a half-written result that
-//! looks whole.
+//! Result files of `towline run` (docs/outputs.md), and the results policy every command that
+//! writes follows: a staging folder or temporary file beside the destination, committed by
+//! rename; never a user's file deleted or hidden; a failed or killed run never leaves a
+//! half-written result that looks whole.
 
-mod atomic;
+mod marker;
+mod output_file;
 mod plot;
+mod results_dir;
 mod summary;
 mod tables;
+pub mod temporary;
 mod vtk;
 
-pub use atomic::StagedDir;
+pub use marker::{Marker, ResultState, MARKER};
+pub use output_file::{
+    towline_flow_sample, towline_stl, towline_vtk_xml, write_atomic, OutputFile, Signature, FLOW_SAMPLE_HEADER, VTK_XML_MARK,
+};
 pub use plot::{final_shape_svg, sweep_shapes_svg};
+pub use results_dir::{mark_folder, Committed, ResultsDir};
 pub use summary::{RunError, Summary};
 pub use tables::{write_final_shape, write_timeseries, TimeseriesRow};
 pub use vtk::write_pvd_series;

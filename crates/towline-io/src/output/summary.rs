@@ -46,6 +46,9 @@ pub struct Summary {
     /// For an imported CFD field: how many velocity samples fell outside its data and got the
     /// free stream instead (SPEC §4); `null` for other flows.
     pub flow_outside_samples: Option<u64>,
+    /// For an imported CFD field: the share of the cable's node positions, over the recorded
+    /// frames, that lay outside its data (a warning is printed above 1%); `null` for other flows.
+    pub flow_outside_fraction: Option<f64>,
     /// For an imported CFD field: its source (format, file, field, time).
     pub flow_source: Option<String>,
     /// Stretched cable length at the final time, m.

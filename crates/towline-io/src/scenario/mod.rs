@@ -1,12 +1,26 @@
 //! The scenario: one TOML file describing a run (SPEC §5). Every key has a documented default
 //! and unit (docs/scenario.md); unknown keys are errors.
 
+mod limits;
 mod model;
 mod overrides;
 mod reader;
 
+pub use limits::{WorkEstimate, MAX_FRAMES, MAX_NODE_FRAMES, MAX_STEPS};
 pub use model::*;
 pub use overrides::apply_override;
+
+/// The longest scenario `name`, in characters (it names the output folder `out/<name>`).
+pub const MAX_NAME_CHARS: usize = 100;
+
+/// One `--set KEY=VALUE` as given.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Override {
+    /// The dotted key.
+    pub key: String,
+    /// The whole argument, `KEY=VALUE`.
+    pub argument: String,
+}
 
 use crate::error::ScenarioError;
 
@@ -32,8 +46,22 @@ impl Scenario {
             .map_err(|e: toml::de::Error| ScenarioError::Syntax { file: file.to_string(), message: e.to_string().trim().to_string() })?;
         let mut overridden = Vec::new();
         for o in overrides {
-            overridden.push(apply_override(&mut table, o)?);
+            let key = apply_override(&mut table, o)?;
+            overridden.push(Override { key, argument: o.trim().to_string() });
         }
-        reader::read(&table, file, &overridden)
+        let scenario = reader::read(&table, file, &overridden)?;
+        scenario.check_work()?;
+        Ok(scenario)
+    }
+
+    /// Who gave `key` (or the table holding it): `--set KEY=VALUE` when an override did, else
+    /// the scenario file. Errors found after reading blame it, as the reader's own do.
+    pub fn origin(&self, key: &str) -> String {
+        reader::origin(&self.source, &self.overrides, key)
+    }
+
+    /// The error for `key` = `value` breaking `rule`, blamed on its [origin](Scenario::origin).
+    pub fn invalid(&self, key: &str, value: impl ToString, rule: impl ToString) -> ScenarioError {
+        ScenarioError::Invalid { file: self.origin(key), key: key.to_string(), value: value.to_string(), rule: rule.to_string() }
     }
 }

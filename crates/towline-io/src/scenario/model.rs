@@ -12,6 +12,8 @@ pub struct Scenario {
     pub name: String,
     /// Where the scenario came from (a path, or the bundled default).
     pub source: String,
+    /// The `--set KEY=VALUE` overrides applied, in order.
+    pub overrides: Vec<super::Override>,
     /// `[environment]` without the current.
     pub environment: Environment,
     /// `environment.current`: uniform current in frame E, m/s.
@@ -56,6 +58,9 @@ pub struct VehicleSpec {
     pub tow_point: Vec3,
     /// How `tow_point` was written (`"paper-6"`, the coordinates, or station and angle).
     pub tow_point_label: String,
+    /// How far a paper preset that lies inside the sail was lifted onto its top, m (0 when the
+    /// point was used as written).
+    pub tow_point_lift: f64,
     /// `vehicle.motion.type`.
     pub motion: MotionKind,
 }
@@ -91,6 +96,20 @@ pub enum MotionKind {
         /// The table's path (resolved against the scenario's folder).
         path: std::path::PathBuf,
     },
+}
+
+impl MotionKind {
+    /// The `vehicle.motion.type` name.
+    pub fn name(&self) -> &'static str {
+        match self {
+            MotionKind::Fixed => "fixed",
+            MotionKind::Straight => "straight",
+            MotionKind::AngleOfAttack { .. } => "angle-of-attack",
+            MotionKind::Turn(_) => "turn",
+            MotionKind::Phases { .. } => "phases",
+            MotionKind::Table { .. } => "table",
+        }
+    }
 }
 
 /// How a steady turn is given.
@@ -183,6 +202,19 @@ pub enum FlowModel {
     Vtk,
     /// `"csv"`: a CSV point cloud x, y, z, u, v, w (`flow.path`).
     Csv,
+}
+
+impl FlowModel {
+    /// The `flow.model` name, quoted as in the file.
+    pub fn name(&self) -> &'static str {
+        match self {
+            FlowModel::Uniform => "\"uniform\"",
+            FlowModel::Suboff => "\"suboff\"",
+            FlowModel::OpenFoam => "\"openfoam\"",
+            FlowModel::Vtk => "\"vtk\"",
+            FlowModel::Csv => "\"csv\"",
+        }
+    }
 }
 
 /// `initial.shape`.

@@ -2,6 +2,7 @@
 //! names the file (or `--set`), the dotted key, the value as written and the rule it breaks.
 
 use super::model::*;
+use super::{Override, MAX_NAME_CHARS};
 use crate::error::ScenarioError;
 use towline_core::cable::{CableProperties, EndBody, InternalDamping};
 use towline_core::environment::Environment;
@@ -37,7 +38,7 @@ impl Rule {
 /// One table of the scenario and the keys read from it so far.
 struct Section<'a> {
     file: &'a str,
-    overridden: &'a [String],
+    overridden: &'a [Override],
     path: String,
     table: Option<&'a toml::Table>,
     known: Vec<&'static str>,
@@ -54,8 +55,12 @@ impl<'a> Section<'a> {
 
     fn error(&self, key: &str, value: impl ToString, rule: impl ToString) -> ScenarioError {
         let full = self.key(key);
-        let file = if self.overridden.iter().any(|o| *o == full || full.starts_with(&format!("{o}."))) { "--set" } else { self.file };
-        ScenarioError::Invalid { file: file.to_string(), key: full, value: value.to_string(), rule: rule.to_string() }
+        ScenarioError::Invalid {
+            file: origin(self.file, self.overridden, &full),
+            key: full,
+            value: value.to_string(),
+            rule: rule.to_string(),
+        }
     }
 
     fn raw(&mut self, key: &'static str) -> Option<&'a toml::Value> {
@@ -177,14 +182,31 @@ fn one_of(section: &Section, key: &str, value: &str, raw: Option<&toml::Value>, 
     }
 }
 
-pub(super) fn read(table: &toml::Table, file: &str, overridden: &[String]) -> Result<Scenario, ScenarioError> {
+/// Who gave `key`: the last `--set` that set it or a table above it (`--set KEY=VALUE`), else
+/// the scenario file.
+pub(super) fn origin(file: &str, overridden: &[Override], key: &str) -> String {
+    overridden
+        .iter()
+        .rev()
+        .find(|o| o.key == key || key.starts_with(&format!("{}.", o.key)) || o.key.starts_with(&format!("{key}.")))
+        .map_or_else(|| file.to_string(), |o| format!("--set {}", o.argument))
+}
+
+pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> Result<Scenario, ScenarioError> {
     let mut root = Section { file, overridden, path: String::new(), table: Some(table), known: Vec::new() };
     let (name, name_raw) = root.string("name", "towline-run")?;
-    if name.is_empty() || name.contains(['/', '\\']) || name == "." || name == ".." {
+    if name.is_empty() || name.contains(['/', '\\']) || name.chars().any(char::is_control) || name == "." || name == ".." {
         return Err(root.error(
             "name",
             name_raw.map(|v| v.to_string()).unwrap_or_default(),
-            "must be a non-empty folder name without path separators",
+            "must be a non-empty folder name without path separators or control characters",
+        ));
+    }
+    if name.chars().count() > MAX_NAME_CHARS {
+        return Err(root.error(
+            "name",
+            format!("\"{}…\" ({} characters)", name.chars().take(24).collect::<String>(), name.chars().count()),
+            format!("must be at most {MAX_NAME_CHARS} characters, not {} (it names the output folder out/<name>)", name.chars().count()),
         ));
     }
 
@@ -266,6 +288,7 @@ pub(super) fn read(table: &toml::Table, file: &str, overridden: &[String]) -> Re
     Ok(Scenario {
         name,
         source: file.to_string(),
+        overrides: overridden.to_vec(),
         environment,
         current,
         cable,
@@ -316,6 +339,15 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
             let p = v.parse_vec3("tow_point", val, Rule::Finite)?;
             (Vec3::from(p), val.to_string())
         }
+    };
+    // Checked here, before any flow field is built: a paper preset inside the sail is lifted
+    // onto it (towline_vehicle::tow_points::place), any other point inside is refused.
+    let (tow_point, tow_point_lift) = match model.surface() {
+        Some(surface) => match towline_vehicle::tow_points::place(surface.as_ref(), &tow_point_label, tow_point) {
+            Ok(p) => (p.point, p.lifted),
+            Err(e) => return Err(v.error("tow_point", &tow_point_label, format!("{e} ({})", model.name()))),
+        },
+        None => (tow_point, 0.0),
     };
     let mut m = v.sub("motion")?;
     let (kind, raw) = m.string("type", "straight")?;
@@ -381,7 +413,7 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
     };
     m.finish()?;
     v.finish()?;
-    Ok(VehicleSpec { model, speed, tow_point, tow_point_label, motion })
+    Ok(VehicleSpec { model, speed, tow_point, tow_point_label, tow_point_lift, motion })
 }
 
 fn read_turn(m: &mut Section) -> Result<TurnSpec, ScenarioError> {
@@ -521,13 +553,6 @@ fn read_simulation(root: &mut Section) -> Result<SimulationSpec, ScenarioError> 
         Some(v) => match as_number(v) {
             Some(x) => {
                 Rule::Positive.check(x).map_err(|r| s.error("time_step", v, r))?;
-                if duration / x > 1e9 {
-                    return Err(s.error(
-                        "time_step",
-                        v,
-                        format!("gives {:.1e} steps for duration {duration} s; the limit is 1e9", duration / x),
-                    ));
-                }
                 TimeStep::Fixed(x)
             }
             None => return Err(s.error("time_step", v, "must be \"auto\" or a number of seconds > 0")),
@@ -537,9 +562,6 @@ fn read_simulation(root: &mut Section) -> Result<SimulationSpec, ScenarioError> 
     one_of(&s, "integrator", &integrator, raw, &["rk4", "implicit"])?;
     let integrator = if integrator == "rk4" { IntegratorKind::Rk4 } else { IntegratorKind::Implicit };
     let output_interval = s.number("output_interval", 0.05, Rule::Positive)?;
-    if duration / output_interval > 1e6 {
-        return Err(s.error("output_interval", output_interval, "gives more than a million output frames; make it larger"));
-    }
     let rho_infinity = s.number("rho_infinity", 0.6, Rule::UnitInterval)?;
     let steady_tolerance = s.number("steady_tolerance", 1e-3, Rule::Positive)?;
     let vtk = s.boolean("vtk", true)?;
@@ -615,7 +637,9 @@ mod tests {
     fn override_errors_blame_the_command_line() {
         let e = Scenario::from_str_with("[cable]\nlength = 2.0\n", "case.toml", &["cable.length=-1".into()]).unwrap_err();
         match e {
-            ScenarioError::Invalid { file, key, .. } => assert_eq!((file.as_str(), key.as_str()), ("--set", "cable.length")),
+            ScenarioError::Invalid { file, key, .. } => {
+                assert_eq!((file.as_str(), key.as_str()), ("--set cable.length=-1", "cable.length"))
+            }
             other => panic!("{other:?}"),
         }
         let s = Scenario::from_str_with("", "case.toml", &["cable.segments=40".into(), "simulation.integrator=rk4".into()]).unwrap();

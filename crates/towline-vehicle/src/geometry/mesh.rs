@@ -60,23 +60,39 @@ impl TriMesh {
     /// Checks that the mesh is closed and consistently oriented: every edge is shared by exactly
     /// two triangles that traverse it in opposite directions.
     pub fn check_closed(&self) -> Result<(), MeshDefect> {
-        let mut directed: HashMap<(u32, u32), usize> = HashMap::with_capacity(self.triangles.len() * 3);
+        // Each directed edge as its undirected key (low, high) and a direction bit, sorted: in a
+        // closed, consistently oriented mesh every key occurs exactly twice, once each way.
+        // (Sorting 3 × 7.5 M edges takes about a second; a hash map of them took most of the
+        // 20 s that `towline geometry --resolution 1024` used to need.)
+        let mut edges: Vec<u64> = Vec::with_capacity(self.triangles.len() * 3);
         for (k, t) in self.triangles.iter().enumerate() {
             if t[0] == t[1] || t[1] == t[2] || t[0] == t[2] {
                 return Err(MeshDefect::Degenerate { triangle: k });
             }
-            for e in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
-                *directed.entry(e).or_insert(0) += 1;
+            for (a, b) in [(t[0], t[1]), (t[1], t[2]), (t[2], t[0])] {
+                let (lo, hi, forward) = if a < b { (a, b, 0) } else { (b, a, 1) };
+                edges.push((u64::from(lo) << 33) | (u64::from(hi) << 1) | forward);
             }
         }
-        for (&(a, b), &n) in &directed {
-            if n > 1 {
+        edges.sort_unstable();
+        let edge = |key: u64| ((key >> 33) as u32, ((key >> 1) & 0xffff_ffff) as u32);
+        let mut i = 0;
+        while i < edges.len() {
+            let undirected = edges[i] >> 1;
+            let mut j = i;
+            while j < edges.len() && edges[j] >> 1 == undirected {
+                j += 1;
+            }
+            let (lo, hi) = edge(edges[i]);
+            let uses = j - i;
+            if uses == 2 && edges[i] & 1 == edges[i + 1] & 1 {
+                let (a, b) = if edges[i] & 1 == 0 { (lo, hi) } else { (hi, lo) };
                 return Err(MeshDefect::Misoriented { edge: (a, b) });
             }
-            let back = directed.get(&(b, a)).copied().unwrap_or(0);
-            if back != 1 {
-                return Err(MeshDefect::OpenOrNonManifoldEdge { edge: (a.min(b), a.max(b)), uses: n + back });
+            if uses != 2 {
+                return Err(MeshDefect::OpenOrNonManifoldEdge { edge: (lo, hi), uses });
             }
+            i = j;
         }
         Ok(())
     }
