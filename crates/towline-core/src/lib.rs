@@ -28,6 +28,7 @@ pub mod flow;
 pub mod forces;
 pub mod integrate;
 pub mod kinematics;
+pub mod onset;
 pub mod simulation;
 pub mod statics;
 pub mod surface;

@@ -54,14 +54,27 @@ pub fn run(
     on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
 ) -> Result<RunReport, TowlineError> {
     let mut report = RunReport::default();
+    run_counting(system, state, integrator, params, on_output, &mut report).map(|()| report)
+}
+
+/// [`run`], with the totals kept in `report` whatever happens: a run that diverges still says
+/// how many steps and Newton iterations it took.
+pub fn run_counting(
+    system: &CableSystem,
+    state: &mut CableState,
+    integrator: &mut dyn Integrator,
+    params: &RunParameters,
+    on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
+    report: &mut RunReport,
+) -> Result<(), TowlineError> {
     let t_start = state.time;
     let t_end = t_start + params.duration;
     let dt = params.time_step;
     let total_steps = (params.duration / dt - 1e-9).ceil().max(0.0) as usize;
     let l0 = system.cable.segment_length;
     let mut last_good = state.clone();
-    if !on_output(state, &report) {
-        return Ok(report);
+    if !on_output(state, report) {
+        return Ok(());
     }
     let mut next_output = t_start + params.output_interval;
     for k in 0..total_steps {
@@ -87,10 +100,10 @@ pub fn run(
             while next_output <= state.time + 1e-9 * dt {
                 next_output += params.output_interval;
             }
-            if !on_output(state, &report) {
+            if !on_output(state, report) {
                 break;
             }
         }
     }
-    Ok(report)
+    Ok(())
 }

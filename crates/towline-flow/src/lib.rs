@@ -12,5 +12,6 @@ pub mod lifting_line;
 pub mod panel;
 pub mod propeller;
 pub mod suboff_model;
+pub mod vehicle_flow;
 pub mod vortex;
 pub mod wake;

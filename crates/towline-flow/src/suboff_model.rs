@@ -66,6 +66,9 @@ impl Default for PropellerOptions {
     }
 }
 
+/// Default grid spacing near the hull, m (`flow.grid_spacing`).
+pub const DEFAULT_GRID_SPACING: f64 = 0.03;
+
 /// Options of the model.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SuboffFlowOptions {
@@ -93,7 +96,7 @@ impl Default for SuboffFlowOptions {
             appended: true,
             propeller: Some(PropellerOptions::default()),
             water: Water { density: 1024.0, kinematic_viscosity: 1.05e-6 },
-            grid_spacing: 0.03,
+            grid_spacing: DEFAULT_GRID_SPACING,
             rudder: 0.0,
             lifting_surfaces: true,
             crossflow_vortices: Some(CrossflowVortexOptions::default()),

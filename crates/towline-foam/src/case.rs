@@ -19,6 +19,7 @@
 
 use crate::design::Design;
 use crate::error::{FoamError, Result};
+use crate::layout::is_run_output;
 use crate::manifest::{self, Manifest};
 use crate::probes::Probe;
 use crate::sizing::MeshPlan;
@@ -57,23 +58,6 @@ pub struct CaseInfo {
 /// atomic-write helper).
 pub(crate) fn write_atomic(path: &Path, bytes: &[u8]) -> Result<()> {
     towline_io::output::write_atomic(path, bytes).map_err(|e| FoamError::io(path, e))
-}
-
-/// Whether a directory entry name is an OpenFOAM time directory (a number).
-pub(crate) fn is_time_dir(name: &str) -> bool {
-    name.parse::<f64>().is_ok()
-}
-
-/// What OpenFOAM's runs of a towline case write (under `towline foam run`): time folders,
-/// decomposition, post-processing, logs, the run markers and the mesh.
-fn is_run_output(rel: &str) -> bool {
-    let top = rel.split('/').next().unwrap_or(rel);
-    is_time_dir(top)
-        || top.starts_with("processor")
-        || top.starts_with("log.")
-        || [crate::runner::markers::DIR, "postProcessing", "0"].contains(&top)
-        || ["constant/polyMesh", "constant/extendedFeatureEdgeMesh"].contains(&rel)
-        || (rel.starts_with("constant/triSurface/") && rel.ends_with(".eMesh"))
 }
 
 /// Whether `dir` may receive a case (module docs), without touching it: a file is refused, and
@@ -343,7 +327,7 @@ mod tests {
         let (ct, cp, area) =
             (fo.get_f64("propeller/Ct").unwrap(), fo.get_f64("propeller/Cp").unwrap(), fo.get_f64("propeller/diskArea").unwrap());
         let up = vec3(fo.get_vec("propeller/upstreamPoint").unwrap());
-        let u0 = crate::onset::Onset::new(spec.velocity, spec.angular_velocity).at(&up);
+        let u0 = towline_core::onset::Onset::new(spec.velocity, spec.angular_velocity).at(&up);
         let a = 1.0 - cp / ct;
         let thrust = 2.0 * spec.density * area * u0.norm() * u0.x.abs() * a * (1.0 - a);
         assert!((thrust - 180.0).abs() < 1e-6, "{thrust}");

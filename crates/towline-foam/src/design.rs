@@ -4,11 +4,11 @@
 use crate::disk::ActuatorDisk;
 use crate::domain::Domain;
 use crate::error::Result;
-use crate::onset::Onset;
 use crate::probes::{probe_set, Probe};
 use crate::regions::templates;
 use crate::sizing::{plan, MeshPlan};
 use crate::spec::CaseSpec;
+use towline_core::onset::Onset;
 use towline_core::Vec3;
 use towline_vehicle::geometry::suboff::triangulate::Resolution;
 

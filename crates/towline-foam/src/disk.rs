@@ -41,10 +41,35 @@
 //! an error. A zero thrust writes no disk.
 
 use crate::error::{FoamError, Result};
-use crate::onset::Onset;
-use crate::spec::Propeller;
+use towline_core::onset::Onset;
 use towline_core::Vec3;
 use towline_vehicle::geometry::suboff::hull;
+
+/// The stern propeller, modelled as an actuator disk (`actuationDiskSource`, see
+/// [`crate::disk`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Propeller {
+    /// Disk centre on the hull axis, body-frame x, m. Default: the propeller plane
+    /// x/L = 0.978, i.e. x = −0.978 · 4.356 = −4.260 m (the aft perpendicular).
+    pub centre_x: f64,
+    /// Disk diameter, m. Default 0.262 m (INSEAN E1619, the SUBOFF self-propulsion propeller).
+    pub diameter: f64,
+    /// Thrust, N. The caller computes it, e.g. from the built-in model's resistance R and a
+    /// thrust deduction t: `T = R / (1 − t)`.
+    pub thrust: f64,
+}
+
+impl Propeller {
+    /// The default propeller (plane x/L = 0.978, D = 0.262 m) with a given thrust, N.
+    pub fn with_thrust(thrust: f64) -> Self {
+        Self { centre_x: -hull::AFT_PERPENDICULAR, diameter: 0.262, thrust }
+    }
+
+    /// Disk area π D²/4, m².
+    pub fn area(&self) -> f64 {
+        std::f64::consts::PI * self.diameter * self.diameter / 4.0
+    }
+}
 
 /// The disk as written to `constant/fvOptions` and `system/topoSetDict`.
 #[derive(Debug, Clone, Copy, PartialEq)]

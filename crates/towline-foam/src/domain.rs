@@ -7,7 +7,7 @@
 //! stern wake is carried (the onset streamline from the tail to the outlet plane) is moved out
 //! so that the wake stays at least 0.6 L from it.
 
-use crate::onset::Onset;
+use towline_core::onset::Onset;
 use towline_core::Vec3;
 use towline_vehicle::geometry::suboff::hull;
 

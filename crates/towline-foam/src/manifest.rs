@@ -215,6 +215,11 @@ fn arr(v: &towline_core::Vec3) -> [f64; 3] {
 }
 
 impl Manifest {
+    /// What the case's steps depend on.
+    pub fn step_inputs(&self) -> crate::steps::StepInputs<'_> {
+        crate::steps::StepInputs { solver: &self.solver, topo_set: self.topo_set, potential_init: self.potential_init }
+    }
+
     /// The manifest of a design.
     pub fn of(d: &Design) -> Self {
         let s = &d.spec;
@@ -297,7 +302,7 @@ impl Manifest {
             steps: Vec::new(),
             files: Vec::new(),
         };
-        m.steps = crate::steps::plan(&m, s.ranks).iter().map(|st| (st.name.clone(), st.command_line())).collect();
+        m.steps = crate::steps::plan(&m.step_inputs(), s.ranks).iter().map(|st| (st.name.clone(), st.command_line())).collect();
         m
     }
 

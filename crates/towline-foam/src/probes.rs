@@ -16,7 +16,7 @@
 //! `far*` probes read the free stream to within about 1 %.
 
 use crate::domain::{streamline, Domain};
-use crate::onset::Onset;
+use towline_core::onset::Onset;
 use towline_core::Vec3;
 use towline_vehicle::geometry::suboff::{hull, sail};
 

@@ -20,7 +20,7 @@
 //! cylinders), so they stay on the wakes.
 
 use crate::domain::streamline;
-use crate::onset::Onset;
+use towline_core::onset::Onset;
 use towline_core::Vec3;
 use towline_vehicle::geometry::suboff::{fin, hull, sail};
 use towline_vehicle::vehicle::VehicleModel;

@@ -182,8 +182,8 @@ pub fn plan(domain: &Domain, templates: &[RegionTemplate], area: f64, layers: us
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::onset::Onset;
     use crate::regions::templates;
+    use towline_core::onset::Onset;
 
     fn straight_plan(target: usize) -> MeshPlan {
         let o = Onset::new(Vec3::new(4.0, 0.0, 0.0), Vec3::zeros());

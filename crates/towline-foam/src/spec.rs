@@ -2,7 +2,7 @@
 //!
 //! All vectors are in the body frame of SPEC §1 (x forward toward the bow, y to port, z up,
 //! origin at the nose), SI units. The case's fluid velocity is the velocity relative to the body:
-//! the onset at a point x is `−V − Ω × x` (see [`crate::onset::Onset`]), so angle of attack and
+//! the onset at a point x is `−V − Ω × x` (see [`towline_core::onset::Onset`]), so angle of attack and
 //! drift are simply the direction of `V`, and a steady turn is `Ω ≠ 0`.
 
 use crate::error::{FoamError, Result};
@@ -14,31 +14,7 @@ use towline_vehicle::vehicle::VehicleModel;
 /// domain and refinement layout are designed for.
 pub const MAX_ONSET_ANGLE_DEG: f64 = 30.0;
 
-/// The stern propeller, modelled as an actuator disk (`actuationDiskSource`, see
-/// [`crate::disk`]).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Propeller {
-    /// Disk centre on the hull axis, body-frame x, m. Default: the propeller plane
-    /// x/L = 0.978, i.e. x = −0.978 · 4.356 = −4.260 m (the aft perpendicular).
-    pub centre_x: f64,
-    /// Disk diameter, m. Default 0.262 m (INSEAN E1619, the SUBOFF self-propulsion propeller).
-    pub diameter: f64,
-    /// Thrust, N. The caller computes it, e.g. from the built-in model's resistance R and a
-    /// thrust deduction t: `T = R / (1 − t)`.
-    pub thrust: f64,
-}
-
-impl Propeller {
-    /// The default propeller (plane x/L = 0.978, D = 0.262 m) with a given thrust, N.
-    pub fn with_thrust(thrust: f64) -> Self {
-        Self { centre_x: -hull::AFT_PERPENDICULAR, diameter: 0.262, thrust }
-    }
-
-    /// Disk area π D²/4, m².
-    pub fn area(&self) -> f64 {
-        std::f64::consts::PI * self.diameter * self.diameter / 4.0
-    }
-}
+pub use crate::disk::Propeller;
 
 /// Free-stream turbulence at the far field, for the k-ω SST model.
 ///
@@ -101,6 +77,19 @@ impl Default for SolverControls {
             write_interval: None,
             relax_u: 0.9,
             relax_turbulence: 0.7,
+        }
+    }
+}
+
+impl SolverControls {
+    /// The defaults for `vehicle`: on AFF-8 the sail and fin junctions leave snapped cells up to
+    /// ~63° non-orthogonal, where SIMPLEC at U 0.9 diverged on a 450k-cell mesh (iteration 37);
+    /// U 0.7 and k/ω 0.5 are robust there.
+    pub fn for_vehicle(vehicle: VehicleModel) -> Self {
+        let d = Self::default();
+        match vehicle {
+            VehicleModel::SuboffAff8 => Self { relax_u: 0.7, relax_turbulence: 0.5, ..d },
+            _ => d,
         }
     }
 }
@@ -191,7 +180,7 @@ impl CaseSpec {
         if speed < 0.01 {
             return Err(FoamError::spec("velocity", format!("{speed} m/s"), "the body must move (|V| ≥ 0.01 m/s)"));
         }
-        let onset = crate::onset::Onset::new(self.velocity, self.angular_velocity);
+        let onset = towline_core::onset::Onset::new(self.velocity, self.angular_velocity);
         for (where_, x) in [("nose", 0.0), ("tail", -hull::LENGTH)] {
             let u = onset.at(&Vec3::new(x, 0.0, 0.0));
             let angle = (-u.x / u.norm().max(1e-12)).clamp(-1.0, 1.0).acos().to_degrees();

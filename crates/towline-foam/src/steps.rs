@@ -16,8 +16,6 @@
 //! 11. `writeCellCentres` — `postProcess -func writeCellCentres -latestTime` (cell centres
 //!     `C` next to the final fields, for importers).
 
-use crate::manifest::Manifest;
-
 /// What a step does.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Action {
@@ -61,8 +59,19 @@ impl Step {
     }
 }
 
+/// What the steps of a case depend on (from its design or its manifest).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct StepInputs<'a> {
+    /// The solver application (`simpleFoam`, `SRFSimpleFoam`).
+    pub solver: &'a str,
+    /// Whether the propeller disk needs topoSet.
+    pub topo_set: bool,
+    /// Whether potentialFoam initialises U.
+    pub potential_init: bool,
+}
+
 /// The steps of a case on `np` ranks (module docs).
-pub fn plan(m: &Manifest, np: usize) -> Vec<Step> {
+pub fn plan(m: &StepInputs, np: usize) -> Vec<Step> {
     let np = np.max(1);
     let mut out = vec![
         Step::command("blockMesh", "blockMesh", &[]),
@@ -77,7 +86,7 @@ pub fn plan(m: &Manifest, np: usize) -> Vec<Step> {
     if m.potential_init {
         out.push(Step::command("potentialFoam", "potentialFoam", &["-writephi", "-pName", crate::writers::fields::POTENTIAL_PRESSURE]));
     }
-    let solver = m.solver.as_str();
+    let solver = m.solver;
     if np > 1 {
         out.push(Step::command("decomposePar", "decomposePar", &["-force"]));
         let n = np.to_string();

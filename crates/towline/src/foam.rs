@@ -4,14 +4,11 @@
 //! log per step and a resume that skips finished steps. The result is read back with
 //! `[flow] model = "openfoam"`, `case = "DIR"`.
 
-use crate::case;
 use crate::cli::{FoamCaseArgs, FoamCommand, FoamRunArgs};
 use crate::Failure;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use std::path::Path;
-use towline_flow::suboff_model::ThrustOption;
-use towline_foam::{CaseSpec, FoamError, Progress, Propeller, RunOptions};
-use towline_io::scenario::{Scenario, VehicleModel};
+use towline_app::foam::{case_spec, foam_error};
+use towline_foam::{Progress, RunOptions};
 
 /// Runs a `foam` subcommand.
 pub fn run(cmd: &FoamCommand) -> Result<(), Failure> {
@@ -21,78 +18,15 @@ pub fn run(cmd: &FoamCommand) -> Result<(), Failure> {
     }
 }
 
-fn failure(e: FoamError) -> Failure {
-    match e {
-        FoamError::InvalidSpec { .. }
-        | FoamError::DirectoryNotEmpty { .. }
-        | FoamError::NotAFolder { .. }
-        | FoamError::WouldReplace { .. }
-        | FoamError::NotACase { .. } => Failure::BadInput(e.to_string()),
-        other => Failure::RunFailed(other.to_string()),
-    }
-}
-
-/// The case description of a scenario: the vehicle's body-frame state at t = 0, the water, and
-/// the propeller's thrust set as in the built-in model (T = R/(1 − t) with the built-in model's
-/// own resistance R, or ρ n² D⁴ K_T).
-pub fn case_spec(s: &Scenario, cells: usize, np: usize, iterations: Option<usize>) -> Result<CaseSpec, Failure> {
-    let vehicle = match s.vehicle.model {
-        VehicleModel::SuboffAff1 | VehicleModel::SuboffAff8 => s.vehicle.model,
-        VehicleModel::None => {
-            return Err(Failure::BadInput(
-                s.invalid("vehicle.model", "\"none\"", "an OpenFOAM case needs a vehicle (\"suboff-aff1\" or \"suboff-aff8\")").to_string(),
-            ))
-        }
-    };
-    let motion = case::build_motion_for(s)?;
-    let (velocity, angular_velocity) = case::body_state(s, motion.as_ref());
-    let propeller = if s.flow.propeller {
-        let thrust = match s.flow.propeller_rps_kt {
-            Some((n, kt)) => ThrustOption::Coefficient { rps: n, kt },
-            None => ThrustOption::SelfPropulsion { thrust_deduction: s.flow.thrust_deduction },
-        };
-        let t = match thrust {
-            ThrustOption::Coefficient { rps, kt } => s.environment.density * rps * rps * s.flow.propeller_diameter.powi(4) * kt,
-            ThrustOption::SelfPropulsion { .. } => {
-                let mut s0 = s.clone();
-                s0.flow.grid_spacing = f64::INFINITY;
-                case::suboff_flow(&s0, motion.as_ref())?.forces().thrust
-            }
-        };
-        Some(Propeller { diameter: s.flow.propeller_diameter, ..Propeller::with_thrust(t) })
-    } else {
-        None
-    };
-    let mut spec = CaseSpec {
-        name: s.name.clone(),
-        vehicle,
-        velocity,
-        angular_velocity,
-        density: s.environment.density,
-        kinematic_viscosity: s.environment.kinematic_viscosity,
-        propeller,
-        cells,
-        ranks: np.max(1),
-        ..CaseSpec::default()
-    };
-    if let Some(n) = iterations {
-        spec.controls.iterations = n;
-    }
-    if vehicle == VehicleModel::SuboffAff8 {
-        // The sail and fin junctions leave snapped cells up to ~63° non-orthogonal; SIMPLEC at
-        // U 0.9 diverged there on a 450k-cell mesh (iteration 37). 0.7 / 0.5 is robust.
-        spec.controls.relax_u = spec.controls.relax_u.min(0.7);
-        spec.controls.relax_turbulence = spec.controls.relax_turbulence.min(0.5);
-    }
-    spec.validate().map_err(|e| Failure::BadInput(format!("{}: {e}", s.origin("vehicle"))))?;
-    Ok(spec)
+fn failure(e: towline_foam::FoamError) -> Failure {
+    crate::outputs::failure(foam_error(e))
 }
 
 fn write(a: &FoamCaseArgs) -> Result<(), Failure> {
     let s = crate::outputs::load_scenario(a.scenario.as_deref(), &a.set)?;
     // The folder is checked before the propeller's thrust is computed (a flow-model run).
     towline_foam::check_case_dir(&a.out, a.force).map_err(failure)?;
-    let spec = case_spec(&s, a.cells, a.np, a.iterations)?;
+    let spec = case_spec(&s, a.cells, a.np, a.iterations, &crate::outputs::flow_cache()).map_err(crate::outputs::failure)?;
     let info = towline_foam::write_case_into(&a.out, &spec, a.force).map_err(failure)?;
     println!(
         "{}: OpenFOAM case for {} at {:.3} m/s written to {} ({}, about {} cells{}); next: towline foam run {}{}",
@@ -156,11 +90,4 @@ fn solve(a: &FoamRunArgs) -> Result<(), Failure> {
         a.dir.display()
     );
     Ok(())
-}
-
-/// Resistance of an OpenFOAM case from its forces function object, for `towline flow forces`.
-pub fn case_forces(dir: &Path) -> Result<(towline_foam::Forces, Option<f64>), Failure> {
-    let f = towline_foam::read_forces(dir).map_err(failure)?;
-    let thrust = towline_foam::Manifest::read(dir).ok().and_then(|m| m.spec.propeller.map(|p| p.thrust));
-    Ok((f, thrust))
 }

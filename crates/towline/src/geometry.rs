@@ -9,7 +9,7 @@ use towline_vehicle::vehicle::VehicleModel;
 
 /// The least `--resolution`.
 pub const MIN_RESOLUTION: usize = 16;
-/// The largest `--resolution` (about 7.5 million triangles, 375 MB, some 20 s).
+/// The largest `--resolution` (about 7.5 million triangles, 375 MB, some 4 s).
 pub const MAX_RESOLUTION: usize = 1024;
 
 /// Runs the `geometry` command.

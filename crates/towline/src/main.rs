@@ -4,7 +4,6 @@
 //! input (the message names the file, key, value and rule), 130 interrupted (SIGINT/SIGTERM;
 //! unfinished outputs removed).
 
-mod case;
 mod cli;
 mod flow;
 mod foam;

@@ -37,6 +37,9 @@ pub struct Cable {
     pub node_mass: Vec<f64>,
 }
 
+/// Default number of segments (`cable.segments`).
+pub const DEFAULT_SEGMENTS: usize = 60;
+
 impl Cable {
     /// Discretises `properties` into `segments` segments with `end_body` at node N.
     pub fn new(properties: CableProperties, end_body: EndBody, segments: usize, end: EndCondition) -> Result<Self, TowlineError> {

@@ -6,7 +6,7 @@ mod end_body;
 mod properties;
 mod state;
 
-pub use discretised::{Cable, EndCondition};
+pub use discretised::{Cable, EndCondition, DEFAULT_SEGMENTS};
 pub use end_body::EndBody;
 pub use properties::{CableProperties, InternalDamping};
 pub use state::CableState;

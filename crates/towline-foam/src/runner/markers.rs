@@ -6,7 +6,7 @@ use crate::error::{FoamError, Result};
 use std::path::{Path, PathBuf};
 
 /// The marker directory inside a case.
-pub const DIR: &str = ".towline";
+pub const DIR: &str = crate::layout::MARKERS_DIR;
 
 /// The marker file of a step.
 pub fn path(case: &Path, step: &str) -> PathBuf {
@@ -20,7 +20,9 @@ pub fn is_done(case: &Path, step: &str) -> bool {
 
 /// Records a finished step with its wall time, s.
 pub fn mark_done(case: &Path, step: &str, seconds: f64) -> Result<()> {
-    crate::case::write_atomic(&path(case, step), format!("{{\"step\":\"{step}\",\"seconds\":{seconds:.3}}}\n").as_bytes())
+    let p = path(case, step);
+    towline_io::output::write_atomic(&p, format!("{{\"step\":\"{step}\",\"seconds\":{seconds:.3}}}\n").as_bytes())
+        .map_err(|e| FoamError::io(&p, e))
 }
 
 /// Forgets a step.

@@ -11,8 +11,8 @@ pub mod command;
 pub mod markers;
 pub mod progress;
 
-use crate::case::is_time_dir;
 use crate::error::{FoamError, Result};
+use crate::layout::is_time_dir;
 use crate::log_parser::{parse_check_mesh, MeshStats, SolverLog};
 use crate::manifest::Manifest;
 use crate::read::forces::{read_forces, Forces};
@@ -144,7 +144,7 @@ fn copy_initial(dir: &Path) -> Result<()> {
 pub fn run_case_with(dir: &Path, mut opts: RunOptions<'_>, runner: &mut dyn CommandRunner) -> Result<RunReport> {
     let manifest = Manifest::read(dir)?;
     let np = opts.np.max(1);
-    let steps = plan(&manifest, np);
+    let steps = plan(&manifest.step_inputs(), np);
 
     let mut programs: Vec<&str> = Vec::new();
     for s in &steps {

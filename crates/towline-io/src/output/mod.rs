@@ -3,6 +3,7 @@
 //! rename; never a user's file deleted or hidden; a failed or killed run never leaves a
 //! half-written result that looks whole.
 
+mod flow_vtk;
 mod marker;
 mod output_file;
 mod plot;
@@ -12,6 +13,7 @@ mod tables;
 pub mod temporary;
 mod vtk;
 
+pub use flow_vtk::{write_vti, write_vtu, Grid, GridData};
 pub use marker::{Marker, ResultState, MARKER};
 pub use output_file::{
     towline_flow_sample, towline_stl, towline_vtk_xml, write_atomic, OutputFile, Signature, FLOW_SAMPLE_HEADER, VTK_XML_MARK,

@@ -137,12 +137,43 @@ pub enum TurnSpec {
 }
 
 /// One phase of `type = "phases"`.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct PhaseSpec {
     /// Duration, s.
     pub duration: f64,
-    /// `None` for a straight phase, or the turn.
-    pub turn: Option<TurnSpec>,
+    /// What the vehicle does in it.
+    pub kind: PhaseKind,
+    /// `flow = { case = "DIR" }` or `flow = { path = "FILE" }`: the imported field of this
+    /// phase's state (`flow.model` an imported one); None uses `[flow]`'s.
+    pub flow: Option<PhaseFlow>,
+}
+
+/// What a phase does (`type`).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PhaseKind {
+    /// `"straight"`.
+    Straight,
+    /// `"turn"`, with the turn keys.
+    Turn(TurnSpec),
+    /// `"angle-of-attack"`: `angle_of_attack_deg` and `drift_deg`; the blend into it pitches (and
+    /// yaws) the body while the path keeps its direction.
+    AngleOfAttack {
+        /// Angle of attack, degrees.
+        alpha_deg: f64,
+        /// Drift angle, degrees.
+        drift_deg: f64,
+    },
+}
+
+/// An imported field of one phase: the source, with `[flow]`'s frame keys.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PhaseFlow {
+    /// The case folder or file, resolved against the scenario file's folder.
+    pub path: std::path::PathBuf,
+    /// Which OpenFOAM time (for `flow.model = "openfoam"`).
+    pub time: FoamTime,
+    /// The key it was given with (`"case"` or `"path"`).
+    pub key: &'static str,
 }
 
 /// `[flow]`.
@@ -175,18 +206,67 @@ pub struct ImportSpec {
     /// `flow.case` (OpenFOAM case folder) or `flow.path` (VTK or CSV file), resolved against the
     /// scenario file's folder.
     pub path: std::path::PathBuf,
-    /// `flow.time`: `"latest"` (default) or an OpenFOAM time folder name.
-    pub time: String,
-    /// `flow.field`: the velocity array's name (default `"U"`).
+    /// `flow.time`.
+    pub time: FoamTime,
+    /// `flow.field`: the velocity array's name (default `"U"`; for a turning case towline wrote,
+    /// its `Urel`).
     pub field: String,
-    /// `flow.frame`: `"body"` (SPEC §1, default) or `"suboff-report"` (x aft, y up, z to port,
-    /// origin at the nose).
-    pub frame: String,
+    /// `flow.frame`.
+    pub frame: FrameName,
     /// `flow.length_scale`: metres per file length unit (default 1).
     pub length_scale: f64,
-    /// `flow.velocity`: `"relative"` to the body (default) or `"absolute"` (fluid velocity in a
-    /// non-rotating frame; the body's onset is added).
-    pub velocity: String,
+    /// `flow.velocity`.
+    pub velocity: VelocityKind,
+}
+
+/// `flow.time`: which OpenFOAM time folder(s).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub enum FoamTime {
+    /// `"latest"` (default): the largest time.
+    Latest,
+    /// A time folder by name, e.g. `"500"`.
+    Named(String),
+    /// `"all"`: every time folder (but `0` when there are others) as a time series, linear in
+    /// time between them (an unsteady result, e.g. pimpleFoam).
+    All,
+}
+
+impl std::fmt::Display for FoamTime {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FoamTime::Latest => write!(f, "latest"),
+            FoamTime::Named(t) => write!(f, "{t}"),
+            FoamTime::All => write!(f, "all"),
+        }
+    }
+}
+
+/// `flow.frame`: the axes of an imported file.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum FrameName {
+    /// `"body"` (default): towline's body frame (x forward, y to port, z up, origin at the nose).
+    Body,
+    /// `"suboff-report"`: x aft, y up, z to port, origin at the nose (the SUBOFF reports).
+    SuboffReport,
+}
+
+impl FrameName {
+    /// The key's value as written.
+    pub fn name(&self) -> &'static str {
+        match self {
+            FrameName::Body => "body",
+            FrameName::SuboffReport => "suboff-report",
+        }
+    }
+}
+
+/// `flow.velocity`: what an imported velocity is.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum VelocityKind {
+    /// `"relative"` (default): relative to the body.
+    Relative,
+    /// `"absolute"`: the fluid's velocity in a non-rotating frame; the body's onset is added.
+    Absolute,
 }
 
 /// `flow.model`.
@@ -235,7 +315,7 @@ pub enum TimeStep {
     Fixed(f64),
 }
 
-/// `[simulation]`.
+/// `[simulation]`; [`SimulationSpec::default`] holds the documented defaults.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationSpec {
     /// `duration`, s (> 0).
@@ -253,4 +333,20 @@ pub struct SimulationSpec {
     pub steady_tolerance: f64,
     /// `vtk`: whether to write `cable.pvd` and its `.vtp` frames.
     pub vtk: bool,
+}
+
+impl Default for SimulationSpec {
+    /// 30 s with the automatic step of the implicit integrator, a frame every 0.05 s, the
+    /// integrator's default ρ∞, steady below 1 mm/s, VTK frames on.
+    fn default() -> Self {
+        Self {
+            duration: 30.0,
+            time_step: TimeStep::Auto,
+            integrator: IntegratorKind::Implicit,
+            output_interval: 0.05,
+            rho_infinity: towline_core::integrate::GeneralizedAlphaParameters::default().rho_infinity,
+            steady_tolerance: 1e-3,
+            vtk: true,
+        }
+    }
 }

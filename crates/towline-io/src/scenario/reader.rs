@@ -4,10 +4,13 @@
 use super::model::*;
 use super::{Override, MAX_NAME_CHARS};
 use crate::error::ScenarioError;
-use towline_core::cable::{CableProperties, EndBody, InternalDamping};
+use towline_core::cable::{CableProperties, EndBody, InternalDamping, DEFAULT_SEGMENTS};
 use towline_core::environment::Environment;
 use towline_core::integrate::IntegratorKind;
 use towline_core::Vec3;
+use towline_flow::propeller;
+use towline_flow::suboff_model::DEFAULT_GRID_SPACING;
+use towline_vehicle::kinematics::DEFAULT_BLEND_TIME;
 
 /// Range rules for numbers.
 #[derive(Clone, Copy)]
@@ -234,7 +237,7 @@ pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> 
         tangential_added_mass: c.number("tangential_added_mass", d.tangential_added_mass, Rule::NonNegative)?,
         internal_damping: d.internal_damping,
     };
-    let segments = c.integer("segments", 60, 1, 100_000)? as usize;
+    let segments = c.integer("segments", DEFAULT_SEGMENTS as i64, 1, 100_000)? as usize;
     let ratio = c.optional_number("damping_ratio", Rule::NonNegative)?;
     let coefficient = c.optional_number("internal_damping", Rule::NonNegative)?;
     cable.internal_damping = match (ratio, coefficient) {
@@ -264,6 +267,7 @@ pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> 
 
     let vehicle = read_vehicle(&mut root)?;
     let flow = read_flow(&mut root)?;
+    check_phase_flows(&root, &vehicle, &flow)?;
 
     let mut i = root.sub("initial")?;
     let (shape, raw) = i.string("shape", "steady")?;
@@ -361,7 +365,7 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
         },
         "turn" => MotionKind::Turn(read_turn(&mut m)?),
         "phases" => {
-            let blend_time = m.number("blend_time", 2.0, Rule::NonNegative)?;
+            let blend_time = m.number("blend_time", DEFAULT_BLEND_TIME, Rule::NonNegative)?;
             let list = match m.raw("phases") {
                 Some(toml::Value::Array(a)) if !a.is_empty() => a,
                 Some(v) => return Err(m.error("phases", v, "must be a non-empty array of tables [[vehicle.motion.phases]]")),
@@ -390,10 +394,18 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
                     return Err(ph.error("duration", "(missing)", "every phase needs a duration in s (> 0)"));
                 }
                 let (pk, praw) = ph.string("type", "straight")?;
-                one_of(&ph, "type", &pk, praw, &["straight", "turn"])?;
-                let turn = if pk == "turn" { Some(read_turn(&mut ph)?) } else { None };
+                one_of(&ph, "type", &pk, praw, &["straight", "turn", "angle-of-attack"])?;
+                let kind = match pk.as_str() {
+                    "turn" => PhaseKind::Turn(read_turn(&mut ph)?),
+                    "angle-of-attack" => PhaseKind::AngleOfAttack {
+                        alpha_deg: ph.number("angle_of_attack_deg", 0.0, Rule::Finite)?,
+                        drift_deg: ph.number("drift_deg", 0.0, Rule::Finite)?,
+                    },
+                    _ => PhaseKind::Straight,
+                };
+                let flow = read_phase_flow(&mut ph)?;
                 ph.finish()?;
-                phases.push(PhaseSpec { duration, turn });
+                phases.push(PhaseSpec { duration, kind, flow });
             }
             MotionKind::Phases { blend_time, phases }
         }
@@ -406,14 +418,77 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
                     "type = \"table\" needs `path`, a CSV file with columns t,u,v,w,p,q,r or t,x,y,z,roll_deg,pitch_deg,yaw_deg",
                 ));
             }
-            let base =
-                std::path::Path::new(m.file).parent().filter(|_| !m.file.starts_with('<')).map(|p| p.to_path_buf()).unwrap_or_default();
-            MotionKind::Table { path: base.join(path) }
+            MotionKind::Table { path: resolve(m.file, &path) }
         }
     };
     m.finish()?;
     v.finish()?;
     Ok(VehicleSpec { model, speed, tow_point, tow_point_label, tow_point_lift, motion })
+}
+
+/// A phase's own imported field, `flow = { case = "DIR", time = "…" }` or
+/// `flow = { path = "FILE" }` (checked against `flow.model` by [`check_phase_flows`]).
+fn read_phase_flow(ph: &mut Section) -> Result<Option<PhaseFlow>, ScenarioError> {
+    match ph.table.and_then(|t| t.get("flow")) {
+        None => {
+            ph.known.push("flow");
+            Ok(None)
+        }
+        Some(toml::Value::Table(_)) => {
+            let mut fs = ph.sub("flow")?;
+            let (case, case_raw) = fs.string("case", "")?;
+            let (path, path_raw) = fs.string("path", "")?;
+            let (time, time_raw) = fs.string("time", "latest")?;
+            let (key, value) = match (case_raw.is_some(), path_raw.is_some()) {
+                (true, false) => ("case", case),
+                (false, true) => {
+                    if let Some(t) = time_raw {
+                        return Err(fs.error("time", t, "is only read with `case` (an OpenFOAM case)"));
+                    }
+                    ("path", path)
+                }
+                _ => {
+                    return Err(fs.error(
+                        "case",
+                        "(both or neither)",
+                        "give either `case = \"DIR\"` (OpenFOAM) or `path = \"FILE\"` (VTK, CSV)",
+                    ))
+                }
+            };
+            let resolved = resolve(fs.file, &value);
+            let ok = if key == "case" { resolved.is_dir() } else { resolved.is_file() };
+            if !ok {
+                return Err(fs.error(
+                    key,
+                    format!("\"{value}\""),
+                    format!("no such {}: {}", if key == "case" { "folder" } else { "file" }, resolved.display()),
+                ));
+            }
+            fs.finish()?;
+            Ok(Some(PhaseFlow { path: resolved, time: foam_time(&time), key }))
+        }
+        Some(v) => Err(ph.error("flow", v, "must be a table: flow = { case = \"DIR\" } or flow = { path = \"FILE\" }")),
+    }
+}
+
+/// Phases' own fields need an imported `flow.model` of the same kind.
+fn check_phase_flows(root: &Section, vehicle: &VehicleSpec, flow: &FlowSpec) -> Result<(), ScenarioError> {
+    let MotionKind::Phases { phases, .. } = &vehicle.motion else { return Ok(()) };
+    for (k, p) in phases.iter().enumerate() {
+        let Some(pf) = &p.flow else { continue };
+        let key = format!("vehicle.motion.phases[{k}].flow.{}", pf.key);
+        let written = format!("\"{}\"", pf.path.display());
+        let rule = match (flow.model, pf.key) {
+            (FlowModel::OpenFoam, "case") | (FlowModel::Vtk | FlowModel::Csv, "path") => continue,
+            (FlowModel::Uniform | FlowModel::Suboff, _) => {
+                "a phase's own field needs an imported flow.model (\"openfoam\", \"vtk\" or \"csv\")"
+            }
+            (FlowModel::OpenFoam, _) => "flow.model = \"openfoam\" takes a case folder: flow = { case = \"DIR\" }",
+            _ => "a VTK or CSV field is a file: flow = { path = \"FILE\" }",
+        };
+        return Err(ScenarioError::Invalid { file: origin(root.file, root.overridden, &key), key, value: written, rule: rule.to_string() });
+    }
+    Ok(())
 }
 
 fn read_turn(m: &mut Section) -> Result<TurnSpec, ScenarioError> {
@@ -447,8 +522,8 @@ fn read_flow(root: &mut Section) -> Result<FlowSpec, ScenarioError> {
         _ => FlowModel::Csv,
     };
     let propeller = f.boolean("propeller", true)?;
-    let propeller_diameter = f.number("propeller_diameter", 0.262, Rule::Positive)?;
-    let thrust_deduction = f.number("thrust_deduction", 0.15, Rule::UnitInterval)?;
+    let propeller_diameter = f.number("propeller_diameter", propeller::DEFAULT_DIAMETER, Rule::Positive)?;
+    let thrust_deduction = f.number("thrust_deduction", propeller::DEFAULT_THRUST_DEDUCTION, Rule::UnitInterval)?;
     if thrust_deduction >= 1.0 {
         return Err(f.error("thrust_deduction", thrust_deduction, "must be below 1 (T = R/(1 − t))"));
     }
@@ -464,7 +539,7 @@ fn read_flow(root: &mut Section) -> Result<FlowSpec, ScenarioError> {
             return Err(f.error("propeller_kt", k, "give propeller_rps too (T = ρ n² D⁴ K_T), or neither for self-propulsion"))
         }
     };
-    let grid_spacing = f.number("grid_spacing", 0.03, Rule::Positive)?;
+    let grid_spacing = f.number("grid_spacing", DEFAULT_GRID_SPACING, Rule::Positive)?;
     if grid_spacing < 0.005 {
         return Err(f.error("grid_spacing", grid_spacing, "must be at least 0.005 m"));
     }
@@ -481,28 +556,42 @@ fn read_flow(root: &mut Section) -> Result<FlowSpec, ScenarioError> {
     Ok(FlowSpec { model, propeller, propeller_diameter, thrust_deduction, propeller_rps_kt, grid_spacing, import, lagrange })
 }
 
+/// A path as written in scenario `file`: relative paths are taken from the scenario file's
+/// folder (or the working folder for the bundled scenario and for --set values).
+fn resolve(file: &str, p: &str) -> std::path::PathBuf {
+    let p = std::path::PathBuf::from(p);
+    let base = std::path::Path::new(file).parent().filter(|_| std::path::Path::new(file).is_file());
+    match (base, p.is_absolute()) {
+        (Some(b), false) => b.join(p),
+        _ => p,
+    }
+}
+
+fn foam_time(s: &str) -> FoamTime {
+    match s.trim() {
+        t if t.eq_ignore_ascii_case("latest") => FoamTime::Latest,
+        t if t.eq_ignore_ascii_case("all") => FoamTime::All,
+        t => FoamTime::Named(t.to_string()),
+    }
+}
+
 /// `flow.case` / `flow.path` and the frame keys of an imported field.
 fn read_import(f: &mut Section, model: FlowModel) -> Result<Option<ImportSpec>, ScenarioError> {
     let (case, case_raw) = f.string("case", "")?;
     let (path, path_raw) = f.string("path", "")?;
     let (time, time_raw) = f.string("time", "latest")?;
+    let time = foam_time(&time);
     let (field, _) = f.string("field", "U")?;
-    let (frame, frame_raw) = f.string("frame", "body")?;
-    one_of(f, "frame", &frame, frame_raw, &["body", "suboff-report"])?;
+    let (frame, frame_raw) = f.string("frame", FrameName::Body.name())?;
+    one_of(f, "frame", &frame, frame_raw, &[FrameName::Body.name(), FrameName::SuboffReport.name()])?;
+    let frame = if frame == FrameName::Body.name() { FrameName::Body } else { FrameName::SuboffReport };
     let length_scale = f.number("length_scale", 1.0, Rule::Positive)?;
     let (velocity, velocity_raw) = f.string("velocity", "relative")?;
     one_of(f, "velocity", &velocity, velocity_raw, &["relative", "absolute"])?;
+    let velocity = if velocity == "absolute" { VelocityKind::Absolute } else { VelocityKind::Relative };
     let quoted = |raw: Option<&toml::Value>| raw.map(|r| r.to_string()).unwrap_or_default();
-    // Relative paths are taken from the scenario file's folder (or the working folder for the
-    // bundled scenario and for --set values).
-    let base = std::path::Path::new(f.file).parent().filter(|_| std::path::Path::new(f.file).is_file()).map(|p| p.to_path_buf());
-    let resolve = |p: &str| {
-        let p = std::path::PathBuf::from(p);
-        match (&base, p.is_absolute()) {
-            (Some(b), false) => b.join(p),
-            _ => p,
-        }
-    };
+    let file = f.file;
+    let resolve = |p: &str| resolve(file, p);
     let (key, value, raw) = match model {
         FlowModel::Uniform | FlowModel::Suboff => {
             for (key, given) in [("case", &case_raw), ("path", &path_raw), ("time", &time_raw)] {
@@ -546,7 +635,8 @@ fn read_import(f: &mut Section, model: FlowModel) -> Result<Option<ImportSpec>, 
 
 fn read_simulation(root: &mut Section) -> Result<SimulationSpec, ScenarioError> {
     let mut s = root.sub("simulation")?;
-    let duration = s.number("duration", 30.0, Rule::Positive)?;
+    let d = SimulationSpec::default();
+    let duration = s.number("duration", d.duration, Rule::Positive)?;
     let time_step = match s.raw("time_step") {
         None => TimeStep::Auto,
         Some(toml::Value::String(x)) if x == "auto" => TimeStep::Auto,
@@ -561,10 +651,10 @@ fn read_simulation(root: &mut Section) -> Result<SimulationSpec, ScenarioError> 
     let (integrator, raw) = s.string("integrator", "implicit")?;
     one_of(&s, "integrator", &integrator, raw, &["rk4", "implicit"])?;
     let integrator = if integrator == "rk4" { IntegratorKind::Rk4 } else { IntegratorKind::Implicit };
-    let output_interval = s.number("output_interval", 0.05, Rule::Positive)?;
-    let rho_infinity = s.number("rho_infinity", 0.6, Rule::UnitInterval)?;
-    let steady_tolerance = s.number("steady_tolerance", 1e-3, Rule::Positive)?;
-    let vtk = s.boolean("vtk", true)?;
+    let output_interval = s.number("output_interval", d.output_interval, Rule::Positive)?;
+    let rho_infinity = s.number("rho_infinity", d.rho_infinity, Rule::UnitInterval)?;
+    let steady_tolerance = s.number("steady_tolerance", d.steady_tolerance, Rule::Positive)?;
+    let vtk = s.boolean("vtk", d.vtk)?;
     s.finish()?;
     Ok(SimulationSpec { duration, time_step, integrator, output_interval, rho_infinity, steady_tolerance, vtk })
 }

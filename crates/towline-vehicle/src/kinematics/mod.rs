@@ -38,7 +38,7 @@ mod turn;
 pub use error::MotionError;
 pub use integrate::{DEFAULT_GRID_STEP, MAX_KNOTS};
 pub use manoeuvring::{RudderResponse, SwayYawDerivatives, MAX_RUDDER_DEG};
-pub use phases::{Phase, PhaseOptions, PhasedMotion, DEFAULT_BLEND_TIME};
+pub use phases::{smoothstep, Phase, PhaseOptions, PhasedMotion, DEFAULT_BLEND_TIME};
 pub use steady::SteadyMotion;
 pub use table::{TableError, TableForm, TableMotion};
 pub use towline_core::kinematics::{Motion, Pose};

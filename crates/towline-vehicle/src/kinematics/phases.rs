@@ -9,7 +9,10 @@
 //!
 //! which is C¹ (the body accelerations stay finite), so position, velocity and attitude are
 //! continuous across a transition and every phase before a transition is exactly its own steady
-//! motion. After the last phase its values hold. The pose is the integral of the kinematic
+//! motion. Where the direction of the body velocity changes (a phase at another angle of attack
+//! or drift), the body rotates with it by the extra rate ω_align = (dV_b/dt × V_b)/|V_b|², so the
+//! path keeps its direction and the body pitches or yaws into its new incidence: after the blend
+//! a straight → angle-of-attack change is exactly the steady angle-of-attack motion. After the last phase its values hold. The pose is the integral of the kinematic
 //! equations ([`super::integrate`]) from the identity pose at t = 0, precomputed at construction
 //! up to `end_time` and interpolated at query ([`super::hermite`]); beyond the grid the first or
 //! last values continue in closed form.
@@ -20,6 +23,13 @@ use super::integrate::{integrate, DEFAULT_GRID_STEP};
 use super::turn::Turn;
 use towline_core::kinematics::{Motion, Pose};
 use towline_core::Vec3;
+
+/// The C¹ blend of a phase transition, `S(s) = 3s² − 2s³` for `s` in [0, 1] (module docs); the
+/// flow's blend between the phases' disturbance fields is this same function.
+pub fn smoothstep(s: f64) -> f64 {
+    let s = s.clamp(0.0, 1.0);
+    s * s * (3.0 - 2.0 * s)
+}
 
 /// Default time over which one phase blends into the next, s.
 pub const DEFAULT_BLEND_TIME: f64 = 2.0;
@@ -45,6 +55,14 @@ impl Phase {
     /// A straight run at `speed` (m/s) along the body x axis for `duration` s.
     pub fn straight(duration: f64, speed: f64) -> Self {
         Self::new(duration, Vec3::new(speed, 0.0, 0.0), Vec3::zeros())
+    }
+
+    /// A run at angle of attack `alpha_deg` and drift `drift_deg` (deg, as
+    /// [`super::SteadyMotion::angle_of_attack`]) at `speed` for `duration` s: the body velocity of
+    /// that motion, no rates; the blend into it pitches the body (module docs).
+    pub fn angle_of_attack(duration: f64, speed: f64, alpha_deg: f64, drift_deg: f64) -> Result<Self, MotionError> {
+        let m = super::SteadyMotion::angle_of_attack(speed, alpha_deg, drift_deg)?;
+        Ok(Self::new(duration, m.body_velocity(), Vec3::zeros()))
     }
 
     /// The steady turn `turn` held for `duration` s.
@@ -164,8 +182,15 @@ impl Schedule<'_> {
         }
         let before = &self.phases[k - 1];
         let s = into / self.blend_time;
-        let w = s * s * (3.0 - 2.0 * s);
-        (before.velocity.lerp(&phase.velocity, w), before.rates.lerp(&phase.rates, w))
+        let w = smoothstep(s);
+        let velocity = before.velocity.lerp(&phase.velocity, w);
+        // The body turns with its velocity's direction in body axes, so that the path keeps
+        // its direction through the blend (a change of incidence or drift pitches or yaws the
+        // body, it does not bend the path): ω_align = (dV_b/dt × V_b)/|V_b|².
+        let dv = (phase.velocity - before.velocity) * (6.0 * s * (1.0 - s) / self.blend_time);
+        let v2 = velocity.norm_squared();
+        let align = if v2 > 0.0 { dv.cross(&velocity) / v2 } else { Vec3::zeros() };
+        (velocity, before.rates.lerp(&phase.rates, w) + align)
     }
 }
 
@@ -202,5 +227,19 @@ mod tests {
         // Distance: 40 m, then the blend (mean speed 3 m/s over 2 s), then 2 m/s.
         let p = m.pose(20.0).position;
         assert!((p.x - (40.0 + 6.0 + 16.0)).abs() < 1e-9, "{}", p.x);
+    }
+
+    #[test]
+    fn a_blend_into_incidence_pitches_the_body_and_keeps_the_path() {
+        let speed = 4.0;
+        let aoa = Phase::angle_of_attack(20.0, speed, 6.0, 0.0).unwrap();
+        let m = PhasedMotion::new(vec![Phase::straight(10.0, speed), aoa], 40.0).unwrap();
+        let steady = crate::kinematics::SteadyMotion::angle_of_attack(speed, 6.0, 0.0).unwrap();
+        let p = m.pose(20.0);
+        let off = (p.rotation.matrix() - steady.rotation().matrix()).norm();
+        assert!(off < 1e-6, "attitude off by {off}");
+        assert!((p.velocity - Vec3::new(speed, 0.0, 0.0)).norm() < 1e-6, "{}", p.velocity);
+        // The path stayed level through the blend (the speed dips by O(α²) on the chord).
+        assert!(p.position.z.abs() < 1e-6 && p.position.y.abs() < 1e-9, "{}", p.position);
     }
 }

@@ -1,4 +1,5 @@
-//! The onset: the undisturbed flow relative to the body, in the body frame.
+//! The onset: the undisturbed flow relative to the body, in the body frame (the one definition
+//! every flow source, the OpenFOAM case writer and the manoeuvre flow use).
 //!
 //! A body moving with velocity V and angular velocity Ω through fluid at rest sees, at a point x
 //! of the body frame, the relative flow
@@ -13,7 +14,7 @@
 //! single-rotating-frame (SRF) description: the frame rotates about c with Ω, and the absolute
 //! velocity far away is `−V∥` (zero for a level turn).
 
-use towline_core::Vec3;
+use crate::Vec3;
 
 /// Below this |Ω| (rad/s) a case is treated as not rotating.
 pub const ROTATION_EPS: f64 = 1e-9;
