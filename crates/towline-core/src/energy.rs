@@ -1,4 +1,4 @@
-//! Mechanical energy of the cable (SPEC §7): kinetic (with added mass), elastic, bending and
+//! Mechanical energy of the cable (docs/theory.md): kinetic (with added mass), elastic, bending and
 //! gravitational potential (weight minus buoyancy).
 
 use crate::cable::CableState;

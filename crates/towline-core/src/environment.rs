@@ -2,7 +2,7 @@
 
 use crate::Vec3;
 
-/// Properties of the water and gravity (SPEC §5 `[environment]`).
+/// Properties of the water and gravity (docs/scenario.md `[environment]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Environment {
     /// Water density ρ, kg/m³. Default 1024 (sea water, the paper's Table 1).

@@ -1,4 +1,4 @@
-//! Vehicle poses and the prescribed motion of the tow point (SPEC §1, §2 "Tow point").
+//! Vehicle poses and the prescribed motion of the tow point (docs/theory.md).
 //!
 //! The tow point is node 0. It follows the vehicle: `P_LE = P_SE + R_ES P_LS` and
 //! `V_LE = V_SE + ω × (R_ES P_LS)` (the paper's Equation (2) and §2.2), where `P_LS` is the tow

@@ -1,6 +1,6 @@
 //! # towline-core
 //!
-//! The lumped-mass towed-cable model of SPEC §2 (after Gu & Wang 2024, §2), its integrators and
+//! The lumped-mass towed-cable model of docs/theory.md (after Gu & Wang 2024, §2), its integrators and
 //! its static solver. This crate does no I/O: files, scenarios and printing live in `towline-io`
 //! and the `towline` command line.
 //!
@@ -16,7 +16,7 @@
 //! - [`flow`]: the [`flow::FlowField`] interface the cable queries at its node positions.
 //! - [`kinematics`]: vehicle poses and the prescribed motion of the tow point.
 //!
-//! Frames follow SPEC §1: inertial frame E with Z up, body frame S with x forward, y to port,
+//! Frames follow docs/theory.md: inertial frame E with Z up, body frame S with x forward, y to port,
 //! z up. All quantities are SI; angles are radians.
 
 pub mod blocktri;

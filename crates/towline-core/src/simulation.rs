@@ -6,7 +6,7 @@ use crate::error::TowlineError;
 use crate::integrate::{DivergenceLimits, Integrator, StepInfo};
 use crate::system::CableSystem;
 
-/// Parameters of a time-domain run (SPEC §5 `[simulation]`).
+/// Parameters of a time-domain run (docs/scenario.md `[simulation]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct RunParameters {
     /// Simulated duration, s.

@@ -1,4 +1,4 @@
-//! The vehicle surface the cable can touch (SPEC §2 "contact"): signed distance, outward
+//! The vehicle surface the cable can touch (docs/vehicle.md, "Contact"): signed distance, outward
 //! normal and closest point, in the body frame. Implemented by the SUBOFF geometry (exact hull,
 //! meshed appendages) and, later, by user STL hulls.
 

@@ -1,4 +1,4 @@
-//! The assembled equations of motion of the lumped-mass cable (SPEC §2):
+//! The assembled equations of motion of the lumped-mass cable (docs/theory.md):
 //! `M_i(x) ẍ_i = F_i(x, ẋ, t)` for the free nodes, with node 0 following the tow point and,
 //! for an anchored cable, node N held still.
 //!
@@ -63,6 +63,27 @@ pub struct Workspace {
 }
 
 impl<'a> CableSystem<'a> {
+    /// `cable` in `flow`, towed by `motion` from the body origin, in the default water
+    /// ([`Environment::default`]), without contact.
+    pub fn new(cable: &'a Cable, flow: &'a dyn FlowField, motion: &'a dyn Motion) -> Self {
+        Self { cable, env: Environment::default(), flow, motion, tow_point: Vec3::zeros(), contact: None }
+    }
+
+    /// The same system in water and gravity `env`.
+    pub fn with_env(self, env: Environment) -> Self {
+        Self { env, ..self }
+    }
+
+    /// The same system towed from `tow_point` (body frame, m).
+    pub fn with_tow_point(self, tow_point: Vec3) -> Self {
+        Self { tow_point, ..self }
+    }
+
+    /// The same system with contact against a vehicle surface.
+    pub fn with_contact(self, contact: Contact<'a>) -> Self {
+        Self { contact: Some(contact), ..self }
+    }
+
     /// Scratch space for this system.
     pub fn workspace(&self) -> Workspace {
         let n = self.cable.nodes();

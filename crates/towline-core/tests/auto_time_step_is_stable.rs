@@ -12,14 +12,13 @@ use towline_core::kinematics::StraightMotion;
 use towline_core::simulation::{run, RunParameters};
 use towline_core::statics::seed;
 use towline_core::system::CableSystem;
-use towline_core::{TowlineError, Vec3};
+use towline_core::TowlineError;
 
 fn run_with(dt: f64) -> Result<(), TowlineError> {
     let cable = paper_cable(60);
     let flow = UniformFlow::default();
     let motion = StraightMotion { speed: 4.0 };
-    let sys =
-        CableSystem { cable: &cable, env: Environment::default(), flow: &flow, motion: &motion, tow_point: Vec3::zeros(), contact: None };
+    let sys = CableSystem::new(&cable, &flow, &motion);
     let dir = seed::stream_direction(&sys, 0.0);
     let mut state = seed::straight_line(&sys, 0.0, &dir, 0.0);
     let mut rk4 = Rk4::new(&sys);

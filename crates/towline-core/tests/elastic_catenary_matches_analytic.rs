@@ -86,7 +86,7 @@ fn static_solution_matches_the_elastic_catenary() {
     for n in [15, 60] {
         let cable = heavy_cable(n, anchor);
         let flow = UniformFlow::default();
-        let sys = CableSystem { cable: &cable, env, flow: &flow, motion: &FixedMotion, tow_point: Vec3::zeros(), contact: None };
+        let sys = CableSystem::new(&cable, &flow, &FixedMotion).with_env(env);
         let mut state = seed::catenary(&sys, 0.0, &anchor);
         solve_steady(&sys, &mut state, SteadyParameters::default()).unwrap();
         let dev = deviation(&cable, &state, &env, anchor);
@@ -103,7 +103,7 @@ fn implicit_run_settles_onto_the_elastic_catenary() {
     let anchor = Vec3::new(2.0, 0.0, -0.8);
     let cable = heavy_cable(60, anchor);
     let flow = UniformFlow::default();
-    let sys = CableSystem { cable: &cable, env, flow: &flow, motion: &FixedMotion, tow_point: Vec3::zeros(), contact: None };
+    let sys = CableSystem::new(&cable, &flow, &FixedMotion).with_env(env);
     // Start from a straight chord, stretched to its full length: it falls and swings to rest.
     let mut state = seed::catenary(&sys, 0.0, &anchor);
     for (i, x) in state.positions.iter_mut().enumerate() {

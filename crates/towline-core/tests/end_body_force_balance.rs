@@ -19,7 +19,7 @@ fn end_body_forces_balance_the_last_segment() {
     let speed = 1.5;
     let flow = UniformFlow::default();
     let motion = StraightMotion { speed };
-    let sys = CableSystem { cable: &cable, env, flow: &flow, motion: &motion, tow_point: Vec3::zeros(), contact: None };
+    let sys = CableSystem::new(&cable, &flow, &motion).with_env(env);
     let mut state = seed::straight(&sys, 0.0);
     solve_steady(&sys, &mut state, SteadyParameters::default()).unwrap();
     let mut ws = sys.workspace();

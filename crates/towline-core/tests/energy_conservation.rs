@@ -51,14 +51,7 @@ fn swinging_start(sys: &CableSystem) -> CableState {
 fn energy_history(make: &dyn Fn(&CableSystem) -> Box<dyn Integrator>, dt: f64) -> Vec<f64> {
     let cable = conservative_cable();
     let flow = UniformFlow::default();
-    let sys = CableSystem {
-        cable: &cable,
-        env: Environment::default(),
-        flow: &flow,
-        motion: &FixedMotion,
-        tow_point: Vec3::zeros(),
-        contact: None,
-    };
+    let sys = CableSystem::new(&cable, &flow, &FixedMotion);
     let mut state = swinging_start(&sys);
     let mut ws = sys.workspace();
     let mut integrator = make(&sys);
@@ -76,14 +69,7 @@ fn energy_history(make: &dyn Fn(&CableSystem) -> Box<dyn Integrator>, dt: f64) -
 fn scale() -> f64 {
     let cable = conservative_cable();
     let flow = UniformFlow::default();
-    let sys = CableSystem {
-        cable: &cable,
-        env: Environment::default(),
-        flow: &flow,
-        motion: &FixedMotion,
-        tow_point: Vec3::zeros(),
-        contact: None,
-    };
+    let sys = CableSystem::new(&cable, &flow, &FixedMotion);
     energies(&sys, &swinging_start(&sys), &mut sys.workspace()).kinetic
 }
 

@@ -5,7 +5,6 @@ mod common;
 
 use common::paper_cable;
 use towline_core::cable::CableState;
-use towline_core::environment::Environment;
 use towline_core::flow::UniformFlow;
 use towline_core::integrate::IntegratorKind;
 use towline_core::kinematics::{FixedMotion, Motion, StraightMotion};
@@ -16,7 +15,7 @@ use towline_core::Vec3;
 
 fn history(kind: IntegratorKind, flow: &UniformFlow, motion: &dyn Motion, dt: f64) -> Vec<CableState> {
     let cable = paper_cable(20);
-    let sys = CableSystem { cable: &cable, env: Environment::default(), flow, motion, tow_point: Vec3::new(-1.0, 0.0, 0.3), contact: None };
+    let sys = CableSystem::new(&cable, flow, motion).with_tow_point(Vec3::new(-1.0, 0.0, 0.3));
     // The same initial shape relative to the tow point in both frames: straight, 20° below aft.
     let dir = Vec3::new(-(20f64.to_radians().cos()), 0.0, -(20f64.to_radians().sin()));
     let mut state = seed::straight_line(&sys, 0.0, &dir, 0.0);

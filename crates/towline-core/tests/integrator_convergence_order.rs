@@ -34,14 +34,7 @@ fn final_state(make: &dyn Fn(&CableSystem) -> Box<dyn Integrator>, dt: f64) -> C
     let cable = cable();
     // A cross current keeps the relative velocity away from zero, where |v|v is only C¹.
     let flow = UniformFlow::new(Vec3::new(0.0, 0.8, 0.0));
-    let sys = CableSystem {
-        cable: &cable,
-        env: Environment::default(),
-        flow: &flow,
-        motion: &FixedMotion,
-        tow_point: Vec3::zeros(),
-        contact: None,
-    };
+    let sys = CableSystem::new(&cable, &flow, &FixedMotion);
     // Start from the steady shape in a stronger current with an along-stream part, then let the
     // cable swing back: a smooth transient in which every segment stays taut.
     let start_flow = UniformFlow::new(Vec3::new(1.5, 0.8, 0.0));

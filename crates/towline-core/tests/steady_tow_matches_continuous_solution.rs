@@ -17,7 +17,7 @@ use towline_core::system::CableSystem;
 use towline_core::Vec3;
 
 fn system<'a>(cable: &'a Cable, flow: &'a UniformFlow, motion: &'a StraightMotion) -> CableSystem<'a> {
-    CableSystem { cable, env: Environment::default(), flow, motion, tow_point: Vec3::zeros(), contact: None }
+    CableSystem::new(cable, flow, motion)
 }
 
 /// Tow point moving at `speed` along +X through still water.

@@ -4,7 +4,6 @@
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use towline_core::cable::{Cable, CableProperties, EndBody, EndCondition};
-use towline_core::environment::Environment;
 use towline_core::flow::UniformFlow;
 use towline_core::integrate::{GeneralizedAlpha, GeneralizedAlphaParameters, Integrator, Rk4};
 use towline_core::kinematics::StraightMotion;
@@ -32,14 +31,7 @@ fn steps_make_no_heap_allocation() {
     let cable = Cable::new(CableProperties::default(), EndBody::default(), 60, EndCondition::Free).unwrap();
     let flow = UniformFlow::default();
     let motion = StraightMotion { speed: 4.0 };
-    let sys = CableSystem {
-        cable: &cable,
-        env: Environment::default(),
-        flow: &flow,
-        motion: &motion,
-        tow_point: Default::default(),
-        contact: None,
-    };
+    let sys = CableSystem::new(&cable, &flow, &motion).with_tow_point(Default::default());
     let dir = seed::stream_direction(&sys, 0.0);
     let start = seed::straight_line(&sys, 0.0, &dir, 0.0);
     let mut integrators: Vec<(Box<dyn Integrator>, f64)> =

@@ -1,4 +1,4 @@
-//! The hull's cross-flow vortex pair at angle of attack, drift and in turns (SPEC §4, issue 4
+//! The hull's cross-flow vortex pair at angle of attack, drift and in turns (docs/flow.md, issue 4
 //! item 1).
 //!
 //! A body of revolution at incidence separates on its lee side and rolls the separated

@@ -3,7 +3,7 @@
 //!
 //! Cell lookup is O(1): each axis keeps a table from uniform bins to the first grid line at or
 //! below the bin, so a sample costs two table reads and a short forward scan per axis plus eight
-//! corner reads: about 30 ns, which is the SPEC's "precompute, then interpolate" for the cable's
+//! corner reads: about 30 ns, which is the "precompute, then interpolate" that docs/flow.md calls for for the cable's
 //! time loop.
 
 use towline_core::Vec3;

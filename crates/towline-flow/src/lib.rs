@@ -1,6 +1,6 @@
 //! # towline-flow
 //!
-//! Flow fields for the cable (SPEC §4): the built-in SUBOFF flow model assembled from a 3D
+//! Flow fields for the cable (docs/flow.md): the built-in SUBOFF flow model assembled from a 3D
 //! source-panel potential flow, turbulent boundary layers, wakes and an actuator-disk
 //! propeller, precomputed onto a grid for fast sampling.
 

@@ -1,4 +1,4 @@
-//! Lift of the sail and the stern fins at incidence (SPEC §4, issue 4 item 1): Weissinger's
+//! Lift of the sail and the stern fins at incidence (docs/flow.md, issue 4 item 1): Weissinger's
 //! extended lifting line (Katz & Plotkin, *Low-Speed Aerodynamics*, §12.3; the "3/4-chord
 //! rule"), one horseshoe vortex per spanwise strip on the surface's quarter-chord line, trailing
 //! vortices shed downstream along the local onset flow, and the hull as a circular cylinder whose

@@ -1,4 +1,4 @@
-//! The built-in SUBOFF flow model (`flow.model = "suboff"`, SPEC §4): the flow relative to the
+//! The built-in SUBOFF flow model (`flow.model = "suboff"`, docs/flow.md): the flow relative to the
 //! vehicle in one steady state (speed, angle of attack, drift, turn rate, propeller on or off),
 //! assembled from
 //!

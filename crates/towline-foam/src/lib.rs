@@ -1,9 +1,9 @@
 //! # towline-foam
 //!
-//! OpenFOAM (Debian package `openfoam`, ESI v1912) as the high-fidelity flow engine (SPEC §4):
+//! OpenFOAM (Debian package `openfoam`, ESI v1912) as the high-fidelity flow engine (docs/flow.md):
 //! writes a complete SUBOFF case and drives its steps.
 //!
-//! * [`CaseSpec`] — the vehicle's state (body-frame V and Ω, SPEC §1), fluid, propeller,
+//! * [`CaseSpec`] — the vehicle's state (body-frame V and Ω, docs/theory.md), fluid, propeller,
 //!   target cell count, solver controls;
 //! * [`write_case`] — the case directory (STL, blockMesh, snappyHexMesh, k-ω SST simpleFoam or
 //!   SRFSimpleFoam, actuation disk, forces and probes) and `towline-case.json`;

@@ -173,7 +173,7 @@ pub struct Manifest {
     pub name: String,
     /// `suboff-aff1` or `suboff-aff8`.
     pub vehicle: String,
-    /// Frame convention: always `body` (SPEC §1: x forward, y port, z up, origin at the nose).
+    /// Frame convention: always `body` (docs/theory.md: x forward, y port, z up, origin at the nose).
     pub frame: String,
     /// Solver application.
     pub solver: String,

@@ -1,6 +1,6 @@
 //! What a case is for: [`CaseSpec`], the vehicle's state and the case's size and controls.
 //!
-//! All vectors are in the body frame of SPEC §1 (x forward toward the bow, y to port, z up,
+//! All vectors are in the body frame of docs/theory.md (x forward toward the bow, y to port, z up,
 //! origin at the nose), SI units. The case's fluid velocity is the velocity relative to the body:
 //! the onset at a point x is `−V − Ω × x` (see [`towline_core::onset::Onset`]), so angle of attack and
 //! drift are simply the direction of `V`, and a steady turn is `Ω ≠ 0`.
@@ -157,7 +157,7 @@ impl CaseSpec {
 
     /// Steady angle of attack α and drift β (degrees) at speed U (m/s):
     /// V = U (cos α cos β, −cos α sin β, −sin α). Positive α is bow up (the flow comes from
-    /// below), positive β the SPEC's drift angle β = atan2(−v, u).
+    /// below), positive β the drift angle β = atan2(−v, u).
     pub fn oblique(vehicle: VehicleModel, speed: f64, alpha_deg: f64, beta_deg: f64) -> Self {
         let (a, b) = (alpha_deg.to_radians(), beta_deg.to_radians());
         let v = Vec3::new(a.cos() * b.cos(), -a.cos() * b.sin(), -a.sin()) * speed;

@@ -1,5 +1,5 @@
 //! The frame an imported file's coordinates and velocities are given in, and its map onto the
-//! body frame of SPEC §1 (x forward toward the bow, y to port, z up, origin at the nose; velocity
+//! body frame of docs/theory.md (x forward toward the bow, y to port, z up, origin at the nose; velocity
 //! of the fluid relative to the body).
 //!
 //! A file point `x_f` (file length units) and a file velocity `u_f` (m/s) map to the body frame as

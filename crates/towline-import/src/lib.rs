@@ -1,7 +1,7 @@
 //! # towline-import
 //!
 //! Velocity fields computed elsewhere (OpenFOAM, VTK, CSV), read into the same body-frame flow
-//! interface as the built-in model (SPEC §4): an [`ImportedField`] is a
+//! interface as the built-in model (docs/flow.md): an [`ImportedField`] is a
 //! [`BodyField`](towline_flow::body_frame::BodyField) giving the fluid velocity relative to the
 //! body, in the body frame, at any point; outside its data it answers with a fallback free stream
 //! (normally the vehicle's [`Onset`](towline_flow::body_frame::Onset)) and counts those samples.

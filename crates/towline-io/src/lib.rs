@@ -1,8 +1,8 @@
 //! # towline-io
 //!
-//! File formats and the scenario of towline: the TOML scenario (SPEC §5) with validation that
+//! File formats and the scenario of towline: the TOML scenario (docs/scenario.md) with validation that
 //! names the file, key, value and rule of every error, `--set KEY=VALUE` overrides, and the
-//! result files of `towline run` (SPEC §6: JSON summary, CSV tables, VTK polylines), written
+//! result files of `towline run` (docs/outputs.md: JSON summary, CSV tables, VTK polylines), written
 //! atomically.
 
 pub mod error;

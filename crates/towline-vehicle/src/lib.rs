@@ -1,6 +1,6 @@
 //! # towline-vehicle
 //!
-//! The vehicle side of towline (SPEC §1, §3): the DARPA SUBOFF geometry and its surface queries,
+//! The vehicle side of towline (docs/theory.md, docs/kinematics.md): the DARPA SUBOFF geometry and its surface queries,
 //! triangulated surfaces (STL), tow points in the body frame, and the prescribed kinematics of
 //! the vehicle's manoeuvres.
 

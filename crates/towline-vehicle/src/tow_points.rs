@@ -1,9 +1,9 @@
-//! The twelve tow points of the paper's Table 2 as presets `paper-1` … `paper-12` (SPEC §1).
+//! The twelve tow points of the paper's Table 2 as presets `paper-1` … `paper-12` (docs/theory.md).
 //!
 //! The paper gives them in a frame with its origin at the sail's trailing edge where it meets
 //! the hull top, x forward, z up. In the body frame S (origin at the nose, x forward) a paper
 //! point (xp, yp, zp) is (xp − 1.293, yp, zp + 0.254). Point 11 is printed as (1.96, 0, 0),
-//! ahead of the bow; SPEC §1 reads it as (−1.96, 0, 0), between points 10 and 12.
+//! ahead of the bow; docs/theory.md reads it as (−1.96, 0, 0), between points 10 and 12.
 
 use towline_core::surface::Surface;
 use towline_core::Vec3;
@@ -11,7 +11,7 @@ use towline_core::Vec3;
 /// Offset from the paper's Table 2 frame to the body frame S, m.
 pub const PAPER_FRAME_OFFSET: [f64; 3] = [-1.293, 0.0, 0.254];
 
-/// The paper's Table 2 points in its own frame, m (point 11 corrected per SPEC §1).
+/// The paper's Table 2 points in its own frame, m (point 11 corrected per docs/theory.md).
 pub const PAPER_TABLE2: [[f64; 3]; 12] = [
     [0.3, 0.0, 0.2],
     [0.2, 0.0, 0.2],

@@ -1,4 +1,4 @@
-//! The vehicle models a scenario can name (`vehicle.model`, SPEC §5) and what each provides:
+//! The vehicle models a scenario can name (`vehicle.model`, docs/scenario.md) and what each provides:
 //! a surface for contact and clearance, and a triangulation for STL export.
 
 use crate::geometry::mesh::TriMesh;

@@ -30,14 +30,9 @@ fn least_distance(surface: &dyn Surface, state: &CableState) -> f64 {
 /// The heavy cable hanging from a point above the hull's top, aft of the sail, 0.25 m clear,
 /// with contact on.
 fn drape_system<'a>(cable: &'a Cable, flow: &'a UniformFlow, surface: &'a SuboffSurface) -> CableSystem<'a> {
-    CableSystem {
-        cable,
-        env: Environment::default(),
-        flow,
-        motion: &FixedMotion,
-        tow_point: Vec3::new(-2.3, 0.0, hull::R_MAX + 0.25),
-        contact: Some(Contact { surface, parameters: ContactParameters::default() }),
-    }
+    CableSystem::new(cable, flow, &FixedMotion)
+        .with_tow_point(Vec3::new(-2.3, 0.0, hull::R_MAX + 0.25))
+        .with_contact(Contact { surface, parameters: ContactParameters::default() })
 }
 
 fn drape(make: &dyn Fn(&CableSystem) -> Box<dyn Integrator>, dt: f64, duration: f64) -> (f64, CableState) {
@@ -111,8 +106,7 @@ fn paper_cable_at_paper6_streams_free_of_the_hull() {
     let motion = StraightMotion { speed: 4.0 };
     let tow = tow_points::preset("paper-6").unwrap();
     let contact = Contact { surface: &surface, parameters: ContactParameters::default() };
-    let sys =
-        CableSystem { cable: &cable, env: Environment::default(), flow: &flow, motion: &motion, tow_point: tow, contact: Some(contact) };
+    let sys = CableSystem::new(&cable, &flow, &motion).with_tow_point(tow).with_contact(contact);
     let mut state = seed::straight(&sys, 0.0);
     solve_steady(&sys, &mut state, SteadyParameters::default()).unwrap();
     let mut ga = GeneralizedAlpha::new(&sys, GeneralizedAlphaParameters::default());

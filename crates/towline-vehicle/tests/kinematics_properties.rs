@@ -1,4 +1,4 @@
-//! Properties of the vehicle kinematics (SPEC §1, §3; the paper's §2.1–2.2): rotations,
+//! Properties of the vehicle kinematics (docs/theory.md, docs/kinematics.md; the paper's §2.1–2.2): rotations,
 //! the Euler-rate relation, steady turns, phased manoeuvres and motion tables.
 
 use towline_core::{Mat3, Vec3};

@@ -1,4 +1,4 @@
-//! Command-line arguments (SPEC §5).
+//! Command-line arguments (docs/scenario.md).
 
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
@@ -22,7 +22,7 @@ pub enum Command {
     /// Run a scenario from many tow points sharing one flow field (default: the paper's twelve).
     Sweep(SweepArgs),
     /// Write the vehicle's surface as a watertight, outward-oriented binary STL (body frame of
-    /// SPEC §1, metres), for OpenFOAM's snappyHexMesh and ParaView.
+    /// docs/theory.md, metres), for OpenFOAM's snappyHexMesh and ParaView.
     Geometry(GeometryArgs),
     /// Sample, export or integrate the scenario's flow field.
     #[command(subcommand)]

@@ -1,4 +1,4 @@
-//! `towline run` end to end, as a user runs it: the files of SPEC §6, exit codes 0/1/2,
+//! `towline run` end to end, as a user runs it: the files of docs/outputs.md, exit codes 0/1/2,
 //! `--set` overrides, nothing written on bad input, partial results on divergence.
 
 use std::path::{Path, PathBuf};
@@ -58,7 +58,7 @@ fn default_run_is_the_spec_example_and_writes_every_result_file() {
     }
     assert_eq!(s["steady"], true);
     assert_eq!(s["partial"], false);
-    // SPEC §5's example: AFF-8 at 4 m/s, tow point 6 (the sail trailing edge on the hull top).
+    // docs/scenario.md's example: AFF-8 at 4 m/s, tow point 6 (the sail trailing edge on the hull top).
     let tp = s["tow_point_body"].as_array().unwrap();
     assert!((tp[0].as_f64().unwrap() + 1.293).abs() < 1e-9 && (tp[2].as_f64().unwrap() - 0.254).abs() < 1e-9, "{tp:?}");
     assert!(s["min_clearance"].as_f64().unwrap() >= 0.0);

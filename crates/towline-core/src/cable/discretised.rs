@@ -1,5 +1,5 @@
 //! The discretised cable: N segments of unstretched length l0 = L/N between N+1 lumped nodes
-//! (SPEC §2). Node 0 is the tow point, node N the free end.
+//! (docs/theory.md). Node 0 is the tow point, node N the free end.
 
 use super::{CableProperties, EndBody, InternalDamping};
 use crate::error::TowlineError;

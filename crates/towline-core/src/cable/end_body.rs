@@ -1,4 +1,4 @@
-//! The towed body or buoy at the free end (SPEC §2, the paper's Table 1).
+//! The towed body or buoy at the free end (docs/theory.md, the paper's Table 1).
 
 use super::properties::non_negative;
 use crate::error::TowlineError;

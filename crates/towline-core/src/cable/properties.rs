@@ -1,4 +1,4 @@
-//! The line type: the continuous properties of the cable (SPEC §2, the paper's Table 1).
+//! The line type: the continuous properties of the cable (docs/theory.md, the paper's Table 1).
 
 use crate::error::TowlineError;
 
@@ -13,7 +13,7 @@ pub enum InternalDamping {
     Coefficient(f64),
 }
 
-/// Properties of the cable per unit length (SPEC §5 `[cable]`).
+/// Properties of the cable per unit length (docs/scenario.md `[cable]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CableProperties {
     /// Unstretched length L, m. Default 6.0 (the paper's long cable).

@@ -1,4 +1,4 @@
-//! The flow-field interface the cable queries at its node positions (SPEC §4).
+//! The flow-field interface the cable queries at its node positions (docs/flow.md).
 //!
 //! A flow field gives the fluid velocity in frame E at points in frame E, at a time. Body-frame
 //! fields (the built-in SUBOFF model, CFD imports) implement it by transforming with the

@@ -1,4 +1,4 @@
-//! Node mass matrices with added mass (SPEC §2, the paper's `(M + M_a) V̇ = G + B + T + D`).
+//! Node mass matrices with added mass (docs/theory.md, the paper's `(M + M_a) V̇ = G + B + T + D`).
 //!
 //! `M_i = m_i I + ρ A l_i [Ca_n (I − q qᵀ) + Ca_t q qᵀ] (+ ρ V Ca_body I at node N)`, stored as
 //! `M_i = a_i I + b_i q qᵀ`, whose inverse is `(I − b/(a+b) q qᵀ)/a`. The fluid's own

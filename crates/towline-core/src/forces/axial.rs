@@ -1,4 +1,4 @@
-//! Axial tension with internal damping (SPEC §2).
+//! Axial tension with internal damping (docs/theory.md).
 //!
 //! Segment j joins nodes j and j+1. With `l_j` its stretched length, `e_j` its unit direction
 //! and ε = (l_j − l0)/l0: `T_j = EA ε + φ(ε) BA dε/dt` while ε > 0, and 0 when the segment is

@@ -1,4 +1,4 @@
-//! Optional bending stiffness EI (SPEC §2; default 0 as in the paper).
+//! Optional bending stiffness EI (docs/theory.md; default 0 as in the paper).
 //!
 //! A discrete bending energy at each interior node, `E_i = (EI/l0) (1 − e_{i−1}·e_i)`, which for
 //! small angles is `EI κ² l0 / 2` with curvature κ = θ/l0. Nodal forces are `−∂E/∂x`. The ends

@@ -1,4 +1,4 @@
-//! Contact of the cable with the vehicle's surface (SPEC §2): a node whose centre is closer than
+//! Contact of the cable with the vehicle's surface (docs/theory.md): a node whose centre is closer than
 //! the cable radius d/2 to the hull, sail or fins gets a normal penalty spring-damper and
 //! regularised Coulomb friction, so a cable lies on the hull and does not pass through it.
 //!

@@ -1,5 +1,5 @@
 //! Normal and tangential drag of the cable on the fluid velocity relative to each node
-//! (SPEC §2, as MoorDyn's line drag).
+//! (docs/theory.md, as MoorDyn's line drag).
 //!
 //! With `v_r = u(x_i, t) − ẋ_i` split along the node tangent q into `v_t = (v_r·q) q` and
 //! `v_n = v_r − v_t`, node i representing the unstretched length `l_i` gets

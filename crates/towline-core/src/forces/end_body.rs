@@ -1,4 +1,4 @@
-//! Drag of the end body, per axis of the vehicle frame (SPEC §2, the paper's Table 1).
+//! Drag of the end body, per axis of the vehicle frame (docs/theory.md, the paper's Table 1).
 //!
 //! With `R` = R_ES and `w = Rᵀ v_r` the relative velocity in body axes,
 //! `F = R [½ ρ Cd_k A_k |w_k| w_k]_k`.

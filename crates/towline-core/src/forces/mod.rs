@@ -1,4 +1,4 @@
-//! The forces on the lumped-mass nodes (SPEC §2, the paper's §2.3), one force per file.
+//! The forces on the lumped-mass nodes (docs/theory.md, the paper's §2.3), one force per file.
 //!
 //! Every force adds into a per-node force array (N, frame E); where the implicit integrator
 //! and the static solver need it, a force also adds its derivatives with respect to node
@@ -19,7 +19,7 @@ use crate::Vec3;
 use axial::Segment;
 
 /// The unit tangent q_i of node i: the normalised mean of the adjacent segment directions,
-/// and the single segment's direction at the two ends (SPEC §2).
+/// and the single segment's direction at the two ends (docs/theory.md).
 #[inline]
 pub fn node_tangent(segments: &[Segment], i: usize) -> Vec3 {
     let n = segments.len();

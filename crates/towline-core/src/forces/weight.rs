@@ -1,4 +1,4 @@
-//! Weight and buoyancy (SPEC §2): each node gets `(ρ A − m') g l_i` upward, and node N the end
+//! Weight and buoyancy (docs/theory.md): each node gets `(ρ A − m') g l_i` upward, and node N the end
 //! body's `(ρ V − m) g`. A positively buoyant cable rises.
 
 use crate::cable::Cable;

@@ -1,4 +1,4 @@
-//! Divergence detection: a run stops at the first non-finite or runaway value (SPEC §2 "no
+//! Divergence detection: a run stops at the first non-finite or runaway value (docs/theory.md "no
 //! silent NaN"). Instability of an explicit step does not always produce NaN first (MoorDyn
 //! pitfall 8), so physical bounds are checked too.
 

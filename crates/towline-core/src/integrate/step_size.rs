@@ -1,4 +1,4 @@
-//! The automatic time step (`simulation.time_step = "auto"`), SPEC §2 "Numerics".
+//! The automatic time step (`simulation.time_step = "auto"`), docs/theory.md, "Integrators".
 //!
 //! **RK4 rule.** The fastest mode of a lumped-mass chain is axial. For node i with axial mass
 //! `m_i` (structural mass plus tangential added mass, plus the end body's mass and added mass

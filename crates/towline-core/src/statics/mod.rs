@@ -1,4 +1,4 @@
-//! Steady solutions (`initial.shape = "steady"`), SPEC §2 "Numerics".
+//! Steady solutions (`initial.shape = "steady"`), docs/theory.md, "Integrators".
 //!
 //! For a steady motion (fixed, straight at constant speed, or a steady turn), every node is at
 //! rest in the frame moving with the vehicle. Its velocity is then `v_i = V + ω × (x_i − P_SE)`,

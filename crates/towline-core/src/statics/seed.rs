@@ -22,7 +22,7 @@ pub fn straight_line(system: &CableSystem, t: f64, direction: &Vec3, strain: f64
 
 /// The direction the cable streams in (unit vector): the fluid velocity relative to the tow
 /// point at the tow point, or along the net buoyancy (up or down) in still water. This is how
-/// `initial.shape = "straight"` lays out the cable (SPEC §5).
+/// `initial.shape = "straight"` lays out the cable (docs/scenario.md).
 pub fn stream_direction(system: &CableSystem, t: f64) -> Vec3 {
     let (x0, v0) = system.tow_kinematics(t);
     let rel = stream_at_tow_point(system, t, &x0) - v0;

@@ -1,4 +1,4 @@
-//! Axisymmetric potential flow and integral boundary layers on bodies of revolution (SPEC §4;
+//! Axisymmetric potential flow and integral boundary layers on bodies of revolution (docs/flow.md;
 //! issue 4 items 2 and 7).
 //!
 //! - [`axisymmetric`]: ring-source panel method on the meridian (Hess & Smith 1967) giving the
@@ -12,7 +12,7 @@
 //! - [`resistance`]: friction, Squire–Young total and pressure drag.
 //! - [`suboff`]: the SUBOFF AFF-1 hull and its trip wire.
 //!
-//! Conventions here: x is measured aft from the nose (a body-frame point of SPEC §1 has
+//! Conventions here: x is measured aft from the nose (a body-frame point of docs/theory.md has
 //! x_body = −x), the free stream flows from nose to tail, r is the distance from the axis, s the
 //! arc length along the meridian from the nose, n the distance from the wall; SI units.
 

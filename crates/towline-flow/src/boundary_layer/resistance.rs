@@ -44,8 +44,8 @@ impl Water {
     pub const FRESH_15C: Water = Water { density: 999.10, kinematic_viscosity: 1.1386e-6 };
     /// Fresh water at 20 °C (ITTC 2011).
     pub const FRESH_20C: Water = Water { density: 998.20, kinematic_viscosity: 1.0034e-6 };
-    /// The project's default sea water (SPEC §5: ρ = 1024 kg/m³, ν = 1.05e-6 m²/s).
-    pub const SPEC_SEA_WATER: Water = Water { density: 1024.0, kinematic_viscosity: 1.05e-6 };
+    /// The project's default sea water (docs/scenario.md: ρ = 1024 kg/m³, ν = 1.05e-6 m²/s).
+    pub const SEA_WATER: Water = Water { density: 1024.0, kinematic_viscosity: 1.05e-6 };
 }
 
 /// Where the Squire–Young relation was applied.

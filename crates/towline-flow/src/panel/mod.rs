@@ -15,7 +15,7 @@
 //! - [`meshes`]: panel meshes of the sphere, spheroids and the SUBOFF AFF-1 hull.
 //! - [`exact`]: exact sphere and spheroid flows for the checks.
 //!
-//! Frames and units: body frame of SPEC §1 (x forward, y port, z up, origin at the nose), SI.
+//! Frames and units: body frame of docs/theory.md (x forward, y port, z up, origin at the nose), SI.
 //! Velocities returned are relative to the body, in the body frame.
 
 pub mod error;

@@ -1,4 +1,4 @@
-//! `summary.json` (SPEC §6).
+//! `summary.json` (docs/outputs.md).
 
 use serde::Serialize;
 
@@ -15,7 +15,7 @@ pub struct RunError {
     pub quantity: Option<String>,
 }
 
-/// The run's headline numbers. Field names are a contract (SPEC §6).
+/// The run's headline numbers. Field names are a contract (docs/outputs.md).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
     /// Scenario name.
@@ -44,7 +44,7 @@ pub struct Summary {
     /// Length of cable whose nodes touch the vehicle (gap ≤ 0.1 mm), m; `null` without a vehicle.
     pub attached_length: Option<f64>,
     /// For an imported CFD field: how many velocity samples fell outside its data and got the
-    /// free stream instead (SPEC §4); `null` for other flows.
+    /// free stream instead (docs/flow.md); `null` for other flows.
     pub flow_outside_samples: Option<u64>,
     /// For an imported CFD field: the share of the cable's node positions, over the recorded
     /// frames, that lay outside its data (a warning is printed above 1%); `null` for other flows.

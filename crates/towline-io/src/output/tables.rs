@@ -1,4 +1,4 @@
-//! CSV tables: `final_shape.csv` and `timeseries.csv` (SPEC §6).
+//! CSV tables: `final_shape.csv` and `timeseries.csv` (docs/outputs.md).
 
 use super::Frame;
 use std::fmt::Write;

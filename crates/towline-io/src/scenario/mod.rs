@@ -1,4 +1,4 @@
-//! The scenario: one TOML file describing a run (SPEC §5). Every key has a documented default
+//! The scenario: one TOML file describing a run (docs/scenario.md). Every key has a documented default
 //! and unit (docs/scenario.md); unknown keys are errors.
 
 mod limits;

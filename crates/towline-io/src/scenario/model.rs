@@ -5,7 +5,7 @@ use towline_core::environment::Environment;
 use towline_core::integrate::IntegratorKind;
 use towline_core::Vec3;
 
-/// A validated scenario (SPEC §5).
+/// A validated scenario (docs/scenario.md).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
     /// `name`: names the output folder `out/<name>`.

@@ -1,4 +1,4 @@
-//! Attitude from Euler angles and the Euler-rate relation (the paper's Eq. 1 and §2.2, SPEC §1).
+//! Attitude from Euler angles and the Euler-rate relation (the paper's Eq. 1 and §2.2, docs/theory.md).
 //!
 //! Frames: E is inertial (X along the initial heading, Y to port, Z up); the body frame S has x
 //! forward, y to port, z up. R_ES rotates body vectors into E. The angles are applied in z-y-x
@@ -6,7 +6,7 @@
 //!
 //! R_ES(φ, θ, ψ) = R_z(ψ) R_y(−θ) R_x(φ),
 //!
-//! where R_a(γ) is the right-handed rotation by γ about axis a. Signs (SPEC §1):
+//! where R_a(γ) is the right-handed rotation by γ about axis a. Signs (docs/theory.md):
 //! - **yaw ψ** positive turns the bow to port: a rotation about +z;
 //! - **pitch θ** positive is **bow up**. With z up and y to port a right-handed rotation about +y
 //!   lowers the bow, so bow-up pitch θ is the rotation by −θ about +y;
@@ -31,7 +31,7 @@ use nalgebra::Rotation3;
 use towline_core::Vec3;
 
 /// R_ES from roll `phi`, pitch `theta` (bow up) and yaw `psi` (to port), all in radians:
-/// R_z(ψ) R_y(−θ) R_x(φ) (the paper's Eq. 1 in the z-up frame of SPEC §1).
+/// R_z(ψ) R_y(−θ) R_x(φ) (the paper's Eq. 1 in the z-up frame of docs/theory.md).
 pub fn rotation(phi: f64, theta: f64, psi: f64) -> Rotation3<f64> {
     // nalgebra's from_euler_angles(roll, pitch, yaw) is R_z(yaw) R_y(pitch) R_x(roll).
     Rotation3::from_euler_angles(phi, -theta, psi)

@@ -1,5 +1,5 @@
 //! A linear sway–yaw manoeuvring model of SUBOFF: from a rudder angle to a steady turn
-//! (SPEC §3). The derivation, its sources and its limits are in the repository's
+//! (docs/kinematics.md). The derivation, its sources and its limits are in the repository's
 //! `docs/manoeuvring.md`.
 //!
 //! **Equations.** About the centre of buoyancy (= centre of gravity, neutral buoyancy), at
@@ -11,9 +11,9 @@
 //! derivatives Y'_r, N'_v on ½ρL³U and ½ρL³U, N'_r on ½ρL⁴U, Y'_v on ½ρL²U, and δ in radians.
 //! The turn is stable when the stability index C = Y'_v N'_r − N'_v (Y'_r − m') > 0. In a steady
 //! turn the yaw rate is r = r' U/L, the radius of the centre of buoyancy's path is L/r', and its
-//! drift is β = atan(−v') (SPEC §1).
+//! drift is β = atan(−v') (docs/theory.md).
 //!
-//! **Signs** (the frame of SPEC §1: y to port, z up; r > 0 turns to port). Derivatives in v and
+//! **Signs** (the frame of docs/theory.md: y to port, z up; r > 0 turns to port). Derivatives in v and
 //! r are the same numbers as in the SNAME frame (y to starboard, z down), since both the force or
 //! moment and the velocity change sign. A positive rudder angle deflects the trailing edges of the
 //! vertical stern fins (the rudders) to port, as in SNAME, and turns the vehicle to port; Y'_δ and

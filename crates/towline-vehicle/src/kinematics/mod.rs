@@ -1,4 +1,4 @@
-//! Vehicle kinematics (the paper's §2.1–2.2, SPEC §1 and §3): attitude, rates and prescribed
+//! Vehicle kinematics (the paper's §2.1–2.2, docs/theory.md and docs/kinematics.md): attitude, rates and prescribed
 //! manoeuvres. Every motion implements [`towline_core::kinematics::Motion`]: the pose of the body
 //! origin (the nose) in frame E, its attitude R_ES, velocity and angular velocity at any time,
 //! with the body at the origin of E heading along +X at t = 0 unless the motion says otherwise.

@@ -1,4 +1,4 @@
-//! A manoeuvre as a sequence of phases (SPEC §3), e.g. 10 s straight, then a steady turn.
+//! A manoeuvre as a sequence of phases (docs/kinematics.md), e.g. 10 s straight, then a steady turn.
 //!
 //! Each phase holds constant body velocities V_b = (u, v, w) of the body origin (m/s) and body
 //! rates ω_b = (p, q, r) (rad/s) for its duration. Phase k starts at T_k = Σ_{j<k} d_j (T_0 = 0)

@@ -1,9 +1,9 @@
-//! Steady rectilinear motions (SPEC §3): a straight run, and a run at a steady angle of attack
+//! Steady rectilinear motions (docs/kinematics.md): a straight run, and a run at a steady angle of attack
 //! and drift.
 //!
 //! The body origin moves along +X of frame E at `speed`, so the tow point's path and the frame E
 //! stay those of a straight run; the body is set at a fixed attitude relative to that path.
-//! The velocity in body axes is (u, v, w) = R_ESᵀ (U, 0, 0), and (SPEC §1)
+//! The velocity in body axes is (u, v, w) = R_ESᵀ (U, 0, 0), and (docs/theory.md)
 //!
 //! - angle of attack α = atan2(−w, u): positive **bow up** relative to the path (w < 0: the body
 //!   moves toward its own −z, so the flow relative to the body comes from below);

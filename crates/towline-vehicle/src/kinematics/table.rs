@@ -1,4 +1,4 @@
-//! A motion from a CSV time table (SPEC §3, `motion.type = "table"`), in one of two forms told
+//! A motion from a CSV time table (docs/kinematics.md, `motion.type = "table"`), in one of two forms told
 //! apart by the header (column names are trimmed and case-insensitive, in any order; `#` starts
 //! a comment line):
 //!

@@ -1,8 +1,8 @@
-//! A steady turn in the horizontal plane (SPEC §3): constant speed, yaw rate and drift.
+//! A steady turn in the horizontal plane (docs/kinematics.md): constant speed, yaw rate and drift.
 //!
 //! A reference point P_ref of the body (the body origin unless given; the centre of buoyancy
 //! when the turn comes from a rudder angle, [`Turn::from_rudder`]) moves at speed U along its
-//! path with drift β (SPEC §1: β = atan2(−v, u), positive when the bow points inside a turn to
+//! path with drift β (docs/theory.md: β = atan2(−v, u), positive when the bow points inside a turn to
 //! port), so its velocity in body axes is constant, V_ref = (U cos β, −U sin β, 0); the body
 //! rates are (0, 0, r), r > 0 turning to port. The body origin then moves at
 //! V_b = V_ref + ω_b × (0 − P_ref) = V_ref + r (P_ref,y, −P_ref,x, 0).
@@ -35,7 +35,7 @@ pub struct Turn {
 
 impl Turn {
     /// A turn of the body origin at `speed` (m/s, along its path) with yaw rate `yaw_rate`
-    /// (rad/s, positive to port) and drift `drift_deg` (deg, SPEC §1).
+    /// (rad/s, positive to port) and drift `drift_deg` (deg, docs/theory.md).
     pub fn new(speed: f64, yaw_rate: f64, drift_deg: f64) -> Result<Self, MotionError> {
         Self::at_point(speed, yaw_rate, drift_deg, Vec3::zeros())
     }

@@ -3,7 +3,7 @@
 //! Appendix C), at model scale (L = 4.356 m).
 //!
 //! The report's equations are in feet with x aft from the nose; here `s` (m) is the distance aft
-//! from the nose, so a body-frame point has x = −s (SPEC §1). 1 ft = 0.3048 m exactly.
+//! from the nose, so a body-frame point has x = −s (docs/theory.md). 1 ft = 0.3048 m exactly.
 
 pub mod fin;
 pub mod hull;
