@@ -33,6 +33,7 @@ pub mod error;
 pub mod flow_cache;
 pub mod flow_query;
 pub mod foam;
+pub mod geometry;
 pub mod manoeuvre;
 pub mod outcome;
 pub mod run;
