@@ -12,7 +12,7 @@ pub fn advice(case: &Case, error: &TowlineError, dt: f64) -> Option<String> {
         return None;
     }
     let s = &case.scenario;
-    let rk4 = step_size::rk4_auto(&case.cable, &s.environment, case.contact.as_ref());
+    let rk4 = step_size::rk4_auto_in_stream(&case.cable, &s.environment, case.contact.as_ref(), s.vehicle.speed + s.current.norm());
     Some(match (s.simulation.integrator, s.simulation.time_step) {
         (IntegratorKind::Rk4, TimeStep::Fixed(_)) if dt > rk4 * 1.0001 => format!(
             "the fixed time_step {dt:.3e} s is above RK4's stability limit for this cable (about {rk4:.3e} s): use simulation.time_step = \"auto\" or simulation.integrator = \"implicit\""

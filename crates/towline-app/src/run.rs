@@ -8,9 +8,9 @@ use crate::outcome::Outcome;
 use std::time::Instant;
 use towline_core::cable::{CableState, EndCondition};
 use towline_core::energy::energies;
-use towline_core::integrate::{GeneralizedAlpha, GeneralizedAlphaParameters, Integrator, IntegratorKind, Rk4};
+use towline_core::integrate::{GeneralizedAlpha, GeneralizedAlphaParameters, Integrator, IntegratorKind, Rk4, StepControl};
 use towline_core::simulation::{self, RunParameters, RunReport};
-use towline_core::statics::{seed, solve_steady, SteadyParameters};
+use towline_core::statics::{find_equilibrium, seed, EquilibriumParameters, Method};
 use towline_core::system::{CableSystem, Workspace};
 use towline_core::{TowlineError, Vec3};
 use towline_io::output::{Frame, RunError, Summary, TimeseriesRow};
@@ -101,24 +101,37 @@ fn initial_state(system: &CableSystem, initial: InitialShape) -> CableState {
     }
 }
 
-/// The static solve for `initial.shape = "steady"`; its iteration count. A stall on a vehicle
-/// flow is not fatal: the time integration continues from the best shape reached.
-fn static_solve(system: &CableSystem, state: &mut CableState, observer: &mut dyn Observer) -> Result<usize, TowlineError> {
-    if system.flow.is_uniform() {
-        return solve_steady(system, state, SteadyParameters::default()).map(|r| r.iterations);
-    }
-    // On a gridded vehicle flow (continuous but with kinks, and without its gradient in the
-    // Jacobian) Newton may stall short of equilibrium.
-    let params = SteadyParameters { max_iterations: 100, ..SteadyParameters::default() };
-    match solve_steady(system, state, params) {
-        Ok(r) => Ok(r.iterations),
-        Err(TowlineError::StaticNotConverged { iterations, residual }) => {
-            observer.note(&format!(
-                "the static solver stopped {residual:.2e} N from equilibrium after {iterations} iterations; the time integration continues from there"
-            ));
-            Ok(iterations)
+/// The static solve for `initial.shape = "steady"`; its Newton iteration count. Never fatal:
+/// the strategies of `towline_core::statics::find_equilibrium` in turn, and if none finds an
+/// equilibrium (a motion that is not steady relative to the water has none, e.g. a turn in a
+/// current), the time integration starts from the best shape reached, with a note.
+fn static_solve(system: &CableSystem, state: &mut CableState, observer: &mut dyn Observer) -> usize {
+    // On a gridded vehicle flow (continuous, with kinks) Newton may stall short of the
+    // tolerance but within 1e-3 of the force scale: accepted, and the run finishes the job.
+    match find_equilibrium(system, state, EquilibriumParameters::default()) {
+        Ok(r) => {
+            match r.method {
+                Method::Newton => {}
+                Method::Seed(seed) => observer.note(&format!("the static solver found the equilibrium from the {seed} seed")),
+                Method::Continuation { stages } => {
+                    observer.note(&format!("the static solver found the equilibrium by ramping the weight up in {stages} stages"))
+                }
+                Method::Relaxation { time, steps } => observer.note(&format!(
+                    "Newton found no equilibrium from the physical seeds; pseudo-time relaxation brought the cable to rest ({time:.1} s of damped motion, {steps} steps) and Newton finished there"
+                )),
+            }
+            if !r.newton.converged {
+                observer.note(&format!(
+                    "the static solver stopped {:.2e} N from equilibrium; the time integration continues from there",
+                    r.newton.residual
+                ));
+            }
+            r.iterations
         }
-        Err(e) => Err(e),
+        Err(e) => {
+            observer.note(&format!("{e}; the time integration starts from the best shape the static solver reached"));
+            0
+        }
     }
 }
 
@@ -128,6 +141,7 @@ struct Totals {
     static_iterations: usize,
     wall: f64,
     time_step: f64,
+    step_control: &'static str,
 }
 
 /// Runs `case`, reporting to `observer`; the outcome holds the results in memory and, for a
@@ -136,18 +150,20 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
     let scenario = &case.scenario;
     let system = case.system();
     let sim = &scenario.simulation;
-    let dt = scenario.time_step(&case.cable);
+    let control = scenario.step_control(&case.cable);
+    let dt = match control {
+        StepControl::Adaptive(a) => a.initial_step,
+        StepControl::Fixed(h) => h,
+    };
     let started = Instant::now();
     let mut state = initial_state(&system, scenario.initial);
     let mut notes: Vec<String> = case.notes().to_vec();
     let mut report = RunReport::default();
-    let (static_iterations, mut error) = match scenario.initial {
-        InitialShape::Steady => match static_solve(&system, &mut state, observer) {
-            Ok(n) => (n, None),
-            Err(e) => (0, Some(e)),
-        },
-        InitialShape::Straight => (0, None),
+    let static_iterations = match scenario.initial {
+        InitialShape::Steady => static_solve(&system, &mut state, observer),
+        InitialShape::Straight => 0,
     };
+    let mut error: Option<TowlineError> = None;
     let mut recorder = Recorder::new(&system);
     if error.is_none() {
         let mut integrator: Box<dyn Integrator> = match sim.integrator {
@@ -160,11 +176,12 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
         let params =
             RunParameters { duration: sim.duration, time_step: dt, output_interval: sim.output_interval, limits: Default::default() };
         let t0 = state.time;
-        let result = simulation::run_counting(
+        let result = simulation::run_controlled(
             &system,
             &mut state,
             integrator.as_mut(),
             &params,
+            &control,
             &mut |s: &CableState, _: &RunReport| {
                 recorder.record(&system, s);
                 observer.progress(s.time - t0, sim.duration)
@@ -177,7 +194,12 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
     if recorder.frames.last().map(|f| f.time) != Some(state.time) {
         recorder.record(&system, &state);
     }
-    let totals = Totals { report, static_iterations, wall: started.elapsed().as_secs_f64(), time_step: dt };
+    let step_control = match (control, sim.integrator) {
+        (StepControl::Adaptive(_), _) => "adaptive",
+        (StepControl::Fixed(_), IntegratorKind::Rk4) if matches!(sim.time_step, towline_io::scenario::TimeStep::Auto) => "rk4-rule",
+        _ => "fixed",
+    };
+    let totals = Totals { report, static_iterations, wall: started.elapsed().as_secs_f64(), time_step: dt, step_control };
     let mut summary = summarise(case, &state, &recorder, &totals, error.as_ref());
     if let Some(surface) = &case.surface {
         let (clearance, attached) = clearance(&system, surface.as_ref(), &state);
@@ -255,11 +277,15 @@ fn summarise(case: &Case, state: &CableState, recorder: &Recorder, totals: &Tota
         partial: error.is_some(),
         error: error.map(run_error),
         steps: totals.report.steps,
+        rejected_steps: totals.report.rejected_steps,
+        smallest_step: totals.report.smallest_step,
+        largest_step: totals.report.largest_step,
         newton_iterations: totals.report.newton_iterations,
         static_iterations: totals.static_iterations,
         wall_time_s: totals.wall,
         integrator: scenario.simulation.integrator.name().to_string(),
         time_step: totals.time_step,
+        step_control: totals.step_control.to_string(),
         final_time: state.time,
         segments: n,
     }
@@ -286,7 +312,7 @@ fn run_error(e: &TowlineError) -> RunError {
     let (time, node, quantity) = match e {
         TowlineError::NonFinite { time, node, quantity, .. } => (Some(*time), Some(*node), Some(quantity.to_string())),
         TowlineError::Runaway { time, node, quantity, .. } => (Some(*time), Some(*node), Some(quantity.to_string())),
-        TowlineError::NewtonDiverged { time, .. } => (Some(*time), None, Some("Newton residual".to_string())),
+        TowlineError::NewtonDiverged { time, node, .. } => (Some(*time), Some(*node), Some("Newton residual".to_string())),
         _ => (None, None, None),
     };
     RunError { message: e.to_string(), time, node, quantity }

@@ -40,8 +40,8 @@ pub enum TowlineError {
         /// The bound it passed.
         limit: f64,
     },
-    /// Newton's method in the implicit integrator failed even after step halving.
-    #[error("Newton iteration did not converge at t = {time:.6} s after {iterations} iterations (residual {residual:.3e} N)")]
+    /// Newton's method in the implicit integrator failed even after cutting the step.
+    #[error("Newton iteration did not converge at t = {time:.6} s with steps down to {step:.3e} s: {iterations} iterations left a residual of {residual:.3e} N at node {node}")]
     NewtonDiverged {
         /// Simulated time (s).
         time: f64,
@@ -49,6 +49,10 @@ pub enum TowlineError {
         iterations: usize,
         /// Final residual norm (N).
         residual: f64,
+        /// The node with the largest residual.
+        node: usize,
+        /// The smallest step tried, s.
+        step: f64,
     },
     /// The static solver did not reach equilibrium.
     #[error("static solver did not converge after {iterations} iterations (force residual {residual:.3e} N); start from a straight shape and integrate in time instead (initial.shape = \"straight\")")]

@@ -3,7 +3,7 @@
 
 use crate::cable::CableState;
 use crate::error::TowlineError;
-use crate::integrate::{DivergenceLimits, Integrator, StepInfo};
+use crate::integrate::{DivergenceLimits, Integrator, StepControl, StepInfo};
 use crate::system::CableSystem;
 
 /// Parameters of a time-domain run (docs/scenario.md `[simulation]`).
@@ -30,6 +30,12 @@ pub struct RunReport {
     pub halved_steps: usize,
     /// Largest Newton residual left in any step, N.
     pub max_residual: f64,
+    /// Attempts rejected by the error control (adaptive steps).
+    pub rejected_steps: usize,
+    /// Smallest step taken, s (0 before the first step).
+    pub smallest_step: f64,
+    /// Largest step taken, s.
+    pub largest_step: f64,
 }
 
 /// Whether the cable is at rest in the frame moving with the tow point: every node's speed
@@ -67,20 +73,55 @@ pub fn run_counting(
     on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
     report: &mut RunReport,
 ) -> Result<(), TowlineError> {
+    run_controlled(system, state, integrator, params, &StepControl::Fixed(params.time_step), on_output, report)
+}
+
+/// Advances `state` for `params.duration` seconds with steps chosen by `control`: fixed steps
+/// (`params.time_step` is ignored for [`StepControl::Adaptive`]), or the integrator's error
+/// control, every step ending on the output times. Totals go to `report` whatever happens.
+pub fn run_controlled(
+    system: &CableSystem,
+    state: &mut CableState,
+    integrator: &mut dyn Integrator,
+    params: &RunParameters,
+    control: &StepControl,
+    on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
+    report: &mut RunReport,
+) -> Result<(), TowlineError> {
     let t_start = state.time;
     let t_end = t_start + params.duration;
-    let dt = params.time_step;
-    let total_steps = (params.duration / dt - 1e-9).ceil().max(0.0) as usize;
     let l0 = system.cable.segment_length;
     let mut last_good = state.clone();
     if !on_output(state, report) {
         return Ok(());
     }
-    let mut next_output = t_start + params.output_interval;
-    for k in 0..total_steps {
-        let h = if k + 1 == total_steps { t_end - state.time } else { dt };
+    let mut k_output = 1usize;
+    let output_time = |k: usize| (t_start + k as f64 * params.output_interval).min(t_end);
+    let (mut h, fixed) = match control {
+        StepControl::Fixed(dt) => (*dt, true),
+        StepControl::Adaptive(a) => (a.initial_step.min(a.max_step), false),
+    };
+    // Times closer than this are the same (round-off of sums of many steps).
+    let eps = 1e-6 * h.min(params.output_interval);
+    let total_fixed = if fixed { (params.duration / h - 1e-9).ceil().max(0.0) as usize } else { 0 };
+    let mut k = 0usize;
+    while state.time < t_end - eps {
+        let target = output_time(k_output);
+        let step = if fixed {
+            if k + 1 == total_fixed {
+                t_end - state.time
+            } else {
+                h
+            }
+        } else {
+            h.min(target - state.time)
+        };
         last_good.copy_from(state);
-        let info: StepInfo = match integrator.step(system, state, h) {
+        let result = match control {
+            StepControl::Fixed(_) => integrator.step(system, state, step),
+            StepControl::Adaptive(a) => integrator.step_adaptive(system, state, step, a),
+        };
+        let info: StepInfo = match result {
             Ok(info) => info,
             Err(e) => {
                 state.copy_from(&last_good);
@@ -91,16 +132,24 @@ pub fn run_counting(
             state.copy_from(&last_good);
             return Err(e);
         }
+        k += 1;
         report.steps += 1;
         report.newton_iterations += info.iterations;
         report.halved_steps += usize::from(info.halvings > 0);
+        report.rejected_steps += info.rejected;
         report.max_residual = report.max_residual.max(info.residual);
-        let last = k + 1 == total_steps;
-        if last || state.time >= next_output - 1e-9 * dt {
-            while next_output <= state.time + 1e-9 * dt {
-                next_output += params.output_interval;
+        report.smallest_step = if report.smallest_step == 0.0 { info.dt } else { report.smallest_step.min(info.dt) };
+        report.largest_step = report.largest_step.max(info.dt);
+        if !fixed {
+            // A step shortened to land on an output time does not shrink the proposal.
+            h = if info.dt == step && step < h { info.next.max(h) } else { info.next };
+        }
+        let last = state.time >= t_end - eps || (fixed && k == total_fixed);
+        if last || state.time >= target - eps {
+            while output_time(k_output) <= state.time + eps && output_time(k_output) < t_end {
+                k_output += 1;
             }
-            if !on_output(state, report) {
+            if !on_output(state, report) || last {
                 break;
             }
         }

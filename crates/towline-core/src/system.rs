@@ -16,7 +16,7 @@ use crate::forces::contact::{Contact, NodeContact};
 use crate::forces::drag::{self, DragCoefficients};
 use crate::forces::{bending, end_body, node_tangent, tangent_derivatives, weight};
 use crate::kinematics::{Motion, Pose};
-use crate::Vec3;
+use crate::{Mat3, Vec3};
 
 /// A cable, its surroundings and the prescribed motion of its ends: the problem to integrate.
 #[derive(Clone, Copy)]
@@ -48,6 +48,8 @@ pub struct Workspace {
     pub weight: Vec<Vec3>,
     /// Drag per node (cable and end body), N.
     pub drag: Vec<Vec3>,
+    /// ∂(drag)/∂(relative velocity) per node, kg/s (with the Jacobians).
+    pub drag_jacobian: Vec<Mat3>,
     /// Total force per node, N.
     pub forces: Vec<Vec3>,
     /// Node mass matrices.
@@ -95,6 +97,7 @@ impl<'a> CableSystem<'a> {
             fluid: vec![Vec3::zeros(); n],
             weight: w,
             drag: vec![Vec3::zeros(); n],
+            drag_jacobian: vec![Mat3::zeros(); n],
             forces: vec![Vec3::zeros(); n],
             masses: vec![NodeMass::default(); n],
             contact: vec![NodeContact::default(); n],
@@ -192,6 +195,7 @@ impl<'a> CableSystem<'a> {
                     dd += end_body::drag_derivative(&cable.end_body, rho, &rot, &vr);
                 }
                 ws.damping.diag[i] -= dd;
+                ws.drag_jacobian[i] = dd;
                 // Drag depends on positions through the tangent q_i(x_{i−1}, x_i, x_{i+1}).
                 let dq = drag::node_drag_tangent_derivative(coef, cable.node_length[i], &ws.tangents[i], &vr);
                 let [prev, own, next] = tangent_derivatives(&ws.segments, &ws.tangents, i);

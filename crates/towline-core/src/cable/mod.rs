@@ -7,6 +7,6 @@ mod properties;
 mod state;
 
 pub use discretised::{Cable, EndCondition, DEFAULT_SEGMENTS};
-pub use end_body::EndBody;
+pub use end_body::{DragLaw, EndBody};
 pub use properties::{CableProperties, InternalDamping};
 pub use state::CableState;

@@ -4,12 +4,15 @@
 //!
 //! With penetration δ = d/2 − (signed distance), outward normal n and the node's velocity
 //! relative to the surface point under it, v = ẋ − (V + ω × r):
-//! `F_n = max(0, k δ − φ(δ) c (v·n))`, `F = F_n n − μ F_n v_t / √(|v_t|² + v_ε²)`,
+//! `F_n = max(0, k s(δ) − φ(δ) c (v·n))`, `F = F_n n − μ F_n v_t / √(|v_t|² + v_ε²)`,
 //! with `k = k' l_i` and `c = 2 ζ √(k m_i)` per node (m_i the node's mass with normal added mass).
 //! The damping switches on over the first [`DAMPING_ONSET`] = 0.1 mm of penetration,
 //! `φ(δ) = min(δ/δ_d, 1)`: a node arriving at speed v would otherwise feel a force jump of `c v`
 //! at first touch (220 N for the paper's cable arriving at 1 m/s), which the implicit
-//! integrator's Newton iteration cannot converge on.
+//! integrator's Newton iteration cannot converge on. Over the same 0.1 mm the spring stiffens
+//! smoothly, `s(δ) = δ²/(2δ_d)` below δ_d and `δ − δ_d/2` beyond, so the force has a continuous
+//! derivative at first touch: a node resting at the onset of contact would otherwise make
+//! Newton cycle between the two sides of the kink (the resting penetration moves by 0.05 mm).
 
 use crate::kinematics::Pose;
 use crate::surface::{Surface, SurfacePoint};
@@ -77,7 +80,10 @@ impl<'a> Contact<'a> {
         let rel = v - pose.point_velocity(&q.closest);
         let vn = rel.dot(&n);
         let (phi, dphi) = if penetration < DAMPING_ONSET { (penetration / DAMPING_ONSET, 1.0 / DAMPING_ONSET) } else { (1.0, 0.0) };
-        let fn_ = k * penetration - phi * c * vn;
+        // The spring's C¹ onset s(δ) and its slope s'(δ) = φ(δ).
+        let spring =
+            if penetration < DAMPING_ONSET { 0.5 * penetration * penetration / DAMPING_ONSET } else { penetration - 0.5 * DAMPING_ONSET };
+        let fn_ = k * spring - phi * c * vn;
         if fn_ <= 0.0 {
             return None;
         }
@@ -86,12 +92,17 @@ impl<'a> Contact<'a> {
         let friction = -vt * (par.friction * fn_ / reg);
         let nn = n * n.transpose();
         let tangential = Mat3::identity() - nn;
+        // δ = r − distance decreases along n, so ∂F_n/∂x = −(k − φ' c v_n) nᵀ and
+        // ∂F_n/∂v = −φ c nᵀ; the friction −μ F_n v_t/|v_t|_ε follows F_n, and in v also the
+        // direction of slip: ∂(v_t/|v_t|_ε)/∂v = (P_t − v_t v_tᵀ/|v_t|²_ε)/|v_t|_ε (the
+        // surface's curvature is left out).
+        let mu_reg = par.friction / reg;
+        let lever = n - vt * mu_reg;
+        let slip = tangential - vt * vt.transpose() / (reg * reg);
         Some(NodeContact {
             force: n * fn_ + friction,
-            // δ = r − distance decreases along n: ∂(F_n n)/∂x ≈ −(k − φ' c v_n) n nᵀ (surface
-            // curvature and the friction's dependence on F_n left out).
-            stiffness: -nn * (k - dphi * c * vn),
-            damping: -nn * (phi * c) - tangential * (par.friction * fn_ / reg),
+            stiffness: -lever * n.transpose() * (k * phi - dphi * c * vn),
+            damping: -lever * n.transpose() * (phi * c) - slip * (mu_reg * fn_),
             penetration,
         })
     }
@@ -115,9 +126,40 @@ mod tests {
         let pose = Pose::identity();
         assert!(c.node(&pose, &Vec3::new(0.0, 0.0, 0.006), &Vec3::zeros(), 0.005, 0.1, 0.01).is_none());
         let f = c.node(&pose, &Vec3::new(0.0, 0.0, 0.004), &Vec3::zeros(), 0.005, 0.1, 0.01).unwrap();
-        assert!((f.force.z - 2e6 * 0.1 * 0.001).abs() < 1e-9);
+        assert!((f.force.z - 2e6 * 0.1 * (0.001 - 0.5 * DAMPING_ONSET)).abs() < 1e-9);
         let sliding = c.node(&pose, &Vec3::new(0.0, 0.0, 0.004), &Vec3::new(1.0, 0.0, 0.0), 0.005, 0.1, 0.01).unwrap();
         // Friction opposes the slip with nearly μ F_n.
         assert!(sliding.force.x < 0.0 && (sliding.force.x.abs() - 0.3 * sliding.force.z).abs() < 1e-3 * sliding.force.z);
+    }
+
+    #[test]
+    fn the_contact_jacobians_match_finite_differences_while_sliding() {
+        let c = Contact { surface: &Floor, parameters: ContactParameters::default() };
+        let pose = Pose::identity();
+        let (r, li, m) = (0.005, 0.1, 0.01);
+        // Inside the damping ramp and beyond it, slow and fast slip, approaching the surface.
+        for (z, v) in
+            [(0.00497, Vec3::new(0.004, -0.003, -0.002)), (0.0042, Vec3::new(0.3, 0.1, -0.01)), (0.0046, Vec3::new(0.0, 0.02, 0.001))]
+        {
+            let x = Vec3::new(0.1, 0.2, z);
+            let at = c.node(&pose, &x, &v, r, li, m).unwrap();
+            let h = 1e-8;
+            for j in 0..3 {
+                let mut e = Vec3::zeros();
+                e[j] = h;
+                let fx = (c.node(&pose, &(x + e), &v, r, li, m).unwrap().force - c.node(&pose, &(x - e), &v, r, li, m).unwrap().force)
+                    / (2.0 * h);
+                let fv = (c.node(&pose, &x, &(v + e), r, li, m).unwrap().force - c.node(&pose, &x, &(v - e), r, li, m).unwrap().force)
+                    / (2.0 * h);
+                let scale_x = at.stiffness.norm().max(1.0);
+                let scale_v = at.damping.norm().max(1.0);
+                assert!(
+                    (fx - at.stiffness.column(j)).norm() < 1e-5 * scale_x,
+                    "∂F/∂x col {j} at z = {z}: {fx} vs {}",
+                    at.stiffness.column(j)
+                );
+                assert!((fv - at.damping.column(j)).norm() < 1e-5 * scale_v, "∂F/∂v col {j} at z = {z}: {fv} vs {}", at.damping.column(j));
+            }
+        }
     }
 }

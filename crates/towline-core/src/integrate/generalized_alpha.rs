@@ -11,9 +11,11 @@
 //! The unknown `x_{n+1}` is found by Newton's method; the Jacobian
 //! `(1 − α_m)/(β h²) M − (1 − α_f) [K + γ/(β h) C]` (K = ∂F/∂x, C = ∂F/∂v) is block tridiagonal
 //! and solved in O(N). The method is second order for any ρ∞; ρ∞ = 1 is the energy-conserving
-//! trapezoidal rule, smaller values damp the unresolved axial modes. If Newton fails, the step
-//! is halved (up to [`GeneralizedAlphaParameters::max_halvings`] times) before giving up.
+//! trapezoidal rule, smaller values damp the unresolved axial modes. With a fixed step, if
+//! Newton fails the step is halved (up to [`GeneralizedAlphaParameters::max_halvings`] times)
+//! before giving up; with adaptive steps the error control of [`super::adaptive`] chooses them.
 
+use super::adaptive::AdaptiveParameters;
 use super::{Integrator, StepInfo};
 use crate::blocktri::solve_in_place;
 use crate::cable::CableState;
@@ -24,8 +26,10 @@ use crate::{Mat3, Vec3};
 /// Parameters of the generalised-α integrator.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GeneralizedAlphaParameters {
-    /// Spectral radius at infinite step ρ∞, 0 ≤ ρ∞ ≤ 1. Default 0.6: unresolved axial
-    /// oscillations are damped within a few steps while the resolved motion stays second order.
+    /// Spectral radius at infinite step ρ∞, 0 ≤ ρ∞ ≤ 1. Default 0: the unresolved axial
+    /// oscillations of a stiff cable are annihilated within a step (at 0.6 they decayed by 0.6
+    /// per step and, re-excited by contact and by changes of step, left tension noise of a few
+    /// percent on stiff cables), while the resolved motion stays second order.
     pub rho_infinity: f64,
     /// Newton stops when the largest position update is below this, m. Default 1e-9.
     pub tolerance: f64,
@@ -37,7 +41,7 @@ pub struct GeneralizedAlphaParameters {
 
 impl Default for GeneralizedAlphaParameters {
     fn default() -> Self {
-        Self { rho_infinity: 0.6, tolerance: 1e-9, max_iterations: 15, max_halvings: 6 }
+        Self { rho_infinity: 0.0, tolerance: 1e-9, max_iterations: 15, max_halvings: 6 }
     }
 }
 
@@ -106,8 +110,9 @@ impl GeneralizedAlpha {
         }
     }
 
-    /// One attempt at a step of `h`; on failure the state is left modified (caller restores).
-    fn attempt(&mut self, system: &CableSystem, state: &mut CableState, h: f64) -> Result<StepInfo, (usize, f64)> {
+    /// One attempt at a step of `h`: on success the state is advanced and the step's local error
+    /// estimate returned with it; on failure the state is left modified (the caller restores it).
+    fn attempt(&mut self, system: &CableSystem, state: &mut CableState, h: f64) -> Result<Attempt, Failed> {
         let p = self.parameters;
         let co = Coefficients::new(p.rho_infinity);
         let acc = self.acc.as_mut().expect("initialised before attempt");
@@ -135,6 +140,7 @@ impl GeneralizedAlpha {
         let dv_dx = co.gamma / (co.beta * h);
         let da_dx = 1.0 / (co.beta * h * h);
         let mut residual = f64::INFINITY;
+        let mut worst = first;
         // A segment whose strain sits at the slack/taut kink can make plain Newton jump back and
         // forth across it; when the update stops shrinking, the update is relaxed.
         let mut previous_update = f64::INFINITY;
@@ -154,6 +160,9 @@ impl GeneralizedAlpha {
             for i in free.clone() {
                 let am = self.a_new[i] * (1.0 - co.am) + acc[i] * co.am;
                 let r = ws.masses[i].apply(&am) - ws.forces[i];
+                if r.amax() > residual || r.amax().is_nan() {
+                    worst = i;
+                }
                 residual = residual.max(r.amax());
                 self.rhs[i] = -r;
                 self.diag[i] =
@@ -163,15 +172,16 @@ impl GeneralizedAlpha {
                     self.lower[i] = -(ws.stiffness.lower[i] + ws.damping.lower[i] * dv_dx) * (1.0 - co.af);
                 }
             }
+            let failed = Failed { iterations: iteration, residual, node: worst };
             if !residual.is_finite() {
-                return Err((iteration, residual));
+                return Err(failed);
             }
             if solve_in_place(&mut self.diag, &self.upper, &self.lower, &mut self.rhs, first, last).is_err() {
-                return Err((iteration, residual));
+                return Err(failed);
             }
             let update = free.clone().map(|i| self.rhs[i].amax()).fold(0.0, f64::max);
             if !update.is_finite() {
-                return Err((iteration, residual));
+                return Err(failed);
             }
             if iteration > 2 && update > 0.5 * previous_update {
                 relax = (relax * 0.5f64).max(1.0 / 4096.0);
@@ -180,19 +190,32 @@ impl GeneralizedAlpha {
             for i in free.clone() {
                 x1[i] += self.rhs[i] * relax;
             }
-            if update * relax < p.tolerance {
+            // Converged on the full Newton update; or, where relaxation was needed at a slack/taut
+            // kink, on the relaxed update with a force residual at round-off of the tensions (a
+            // relaxed update alone can be small while the iterate is still far from the solution).
+            let force_scale = self.ws.segments.iter().map(|s| s.force.abs()).fold(1e-3, f64::max);
+            if update < p.tolerance || (update * relax < p.tolerance && residual < 1e-7 * force_scale) {
+                // The local error estimate (module docs of super::adaptive): |β − 1/6| h² |Δa|.
+                let mut error: f64 = 0.0;
                 for i in free.clone() {
                     self.a_new[i] = (x1[i] - self.x_tilde[i]) * da_dx;
                     v1[i] = self.v_tilde[i] + self.a_new[i] * (co.gamma * h);
+                    // Normal to the cable only: the axial modes are stiff and unresolved at
+                    // these steps (the method damps them); their algorithmic acceleration
+                    // would otherwise drive the estimate.
+                    let q = self.ws.tangents[i];
+                    let da = self.a_new[i] - acc[i];
+                    error = error.max((da - q * q.dot(&da)).norm());
                     acc[i] = self.a_new[i];
                 }
                 state.positions.copy_from_slice(x1);
                 state.velocities.copy_from_slice(v1);
                 state.time = t1;
-                return Ok(StepInfo { dt: h, iterations: iteration, residual, halvings: 0 });
+                let error = (co.beta - 1.0 / 6.0).abs() * h * h * error;
+                return Ok(Attempt { info: StepInfo { dt: h, iterations: iteration, residual, next: h, ..Default::default() }, error });
             }
         }
-        Err((p.max_iterations, residual))
+        Err(Failed { iterations: p.max_iterations, residual, node: worst })
     }
 
     fn initialise(&mut self, system: &CableSystem, state: &CableState) {
@@ -201,16 +224,24 @@ impl GeneralizedAlpha {
         self.acc = Some(a);
     }
 
-    fn step_recursive(&mut self, system: &CableSystem, state: &mut CableState, h: f64, depth: usize) -> Result<StepInfo, TowlineError> {
+    fn save(&mut self, state: &CableState) {
         self.saved.copy_from(state);
         self.saved_acc.clone_from(self.acc.as_ref().expect("initialised"));
+    }
+
+    fn restore(&mut self, state: &mut CableState) {
+        state.copy_from(&self.saved);
+        self.acc.as_mut().expect("initialised").clone_from(&self.saved_acc);
+    }
+
+    fn step_recursive(&mut self, system: &CableSystem, state: &mut CableState, h: f64, depth: usize) -> Result<StepInfo, TowlineError> {
+        self.save(state);
         match self.attempt(system, state, h) {
-            Ok(info) => Ok(info),
-            Err((iterations, residual)) => {
-                state.copy_from(&self.saved);
-                self.acc.as_mut().expect("initialised").clone_from(&self.saved_acc);
+            Ok(a) => Ok(a.info),
+            Err(Failed { iterations, residual, node }) => {
+                self.restore(state);
                 if depth >= self.parameters.max_halvings {
-                    return Err(TowlineError::NewtonDiverged { time: state.time, iterations, residual });
+                    return Err(TowlineError::NewtonDiverged { time: state.time, iterations, residual, node, step: h });
                 }
                 let a = self.step_recursive(system, state, 0.5 * h, depth + 1)?;
                 let b = self.step_recursive(system, state, 0.5 * h, depth + 1)?;
@@ -219,13 +250,67 @@ impl GeneralizedAlpha {
                     iterations: a.iterations + b.iterations,
                     residual: a.residual.max(b.residual),
                     halvings: 1 + a.halvings.max(b.halvings),
+                    rejected: 0,
+                    next: h,
                 })
             }
         }
     }
 }
 
+/// A successful attempt: what it did and its local error estimate, m.
+struct Attempt {
+    info: StepInfo,
+    error: f64,
+}
+
+/// A failed Newton iteration: how far it got, its residual (N) and the worst node.
+struct Failed {
+    iterations: usize,
+    residual: f64,
+    node: usize,
+}
+
 impl Integrator for GeneralizedAlpha {
+    fn step_adaptive(
+        &mut self,
+        system: &CableSystem,
+        state: &mut CableState,
+        h: f64,
+        control: &AdaptiveParameters,
+    ) -> Result<StepInfo, TowlineError> {
+        if self.acc.is_none() {
+            self.initialise(system, state);
+        }
+        let tol = control.tolerance * system.cable.properties.length;
+        let (mut h, mut iterations, mut rejected, mut cuts) = (h, 0, 0, 0);
+        loop {
+            self.save(state);
+            match self.attempt(system, state, h) {
+                Ok(a) => {
+                    iterations += a.info.iterations;
+                    let ratio = a.error / tol;
+                    if ratio <= 1.0 || h <= control.min_step {
+                        let next = control.next_step(h, ratio);
+                        return Ok(StepInfo { iterations, rejected, halvings: cuts, next, ..a.info });
+                    }
+                    self.restore(state);
+                    rejected += 1;
+                    h = control.next_step(h, ratio);
+                }
+                Err(Failed { iterations: it, residual, node }) => {
+                    iterations += it;
+                    self.restore(state);
+                    if h <= control.min_step {
+                        return Err(TowlineError::NewtonDiverged { time: state.time, iterations: it, residual, node, step: h });
+                    }
+                    cuts += 1;
+                    h = (0.25 * h).max(control.min_step);
+                }
+            }
+        }
+    }
+
     fn step(&mut self, system: &CableSystem, state: &mut CableState, dt: f64) -> Result<StepInfo, TowlineError> {
         if self.acc.is_none() {
             self.initialise(system, state);

@@ -9,11 +9,13 @@
 //!
 //! Both advance a caller-owned [`CableState`] and return a [`StepInfo`].
 
+pub mod adaptive;
 pub mod generalized_alpha;
 pub mod guard;
 pub mod rk4;
 pub mod step_size;
 
+pub use adaptive::{AdaptiveParameters, StepControl};
 pub use generalized_alpha::{GeneralizedAlpha, GeneralizedAlphaParameters};
 pub use guard::DivergenceLimits;
 pub use rk4::Rk4;
@@ -31,8 +33,13 @@ pub struct StepInfo {
     pub iterations: usize,
     /// Largest nodal force residual left by Newton, N (0 for explicit steps).
     pub residual: f64,
-    /// How many times the step was halved to make Newton converge.
+    /// How many times the step was halved (fixed steps) or cut (adaptive steps) to make Newton
+    /// converge.
     pub halvings: usize,
+    /// Attempts rejected by the error control (adaptive steps).
+    pub rejected: usize,
+    /// The step the error control proposes next, s (adaptive steps; else `dt`).
+    pub next: f64,
 }
 
 /// A time integrator.
@@ -42,6 +49,20 @@ pub trait Integrator {
 
     /// Forgets any history (call after changing the state from outside).
     fn reset(&mut self) {}
+
+    /// Advances `state` by at most `h` seconds under the error control `control`, returning
+    /// what was taken (`dt`) and the step proposed next (`next`). Integrators without an error
+    /// estimate take `h` as a fixed step.
+    fn step_adaptive(
+        &mut self,
+        system: &CableSystem,
+        state: &mut CableState,
+        h: f64,
+        _control: &AdaptiveParameters,
+    ) -> Result<StepInfo, TowlineError> {
+        let info = self.step(system, state, h)?;
+        Ok(StepInfo { next: h, ..info })
+    }
 }
 
 /// The integrators available from a scenario (`simulation.integrator`).

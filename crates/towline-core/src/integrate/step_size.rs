@@ -19,6 +19,12 @@
 //! RK4 runs up to a CFL of about 0.20–0.21 on the same cable). Drag adds `ρ Cn d l |v| / m` to
 //! the damping rate, about 2% of the axial rate for the paper's cable at 4 m/s, and is left out.
 //!
+//! The end body's drag adds the rate `max_w ∂F/∂v_r / m_N ≤ 2 · ½ρ max(Cd A) U / m_N` to the end
+//! node's damping, U the speed of the stream relative to the vehicle (both drag laws: the
+//! isotropic law's derivative is `|w| + |w|` along w, the per-axis law's `2|w_k|`); for the
+//! paper's buoy at 4 m/s it is 350 1/s, negligible, but a light body of large drag area in a
+//! fast stream can set the step.
+//!
 //! With contact, each node's penalty spring `k = k' l_i` with damping ratio ζ adds the rate
 //! `√(k/m_i) (ζ + √(ζ² − 1))` (`√(k/m_i)` when underdamped), m_i the node's normal mass; the
 //! step takes the worse of the two. For the default contact law on the paper's cable this rate is
@@ -33,6 +39,12 @@ use crate::forces::contact::ContactParameters;
 
 /// Magnitude of the fastest eigenvalue of the linearised axial dynamics, 1/s (module docs).
 pub fn fastest_rate(cable: &Cable, env: &Environment, contact: Option<&ContactParameters>) -> f64 {
+    fastest_rate_in_stream(cable, env, contact, 0.0)
+}
+
+/// [`fastest_rate`] with the end body's drag at relative stream speed `speed` (m/s) added to
+/// the end node's damping (module docs).
+pub fn fastest_rate_in_stream(cable: &Cable, env: &Environment, contact: Option<&ContactParameters>, speed: f64) -> f64 {
     let p = &cable.properties;
     let l0 = cable.segment_length;
     let k = cable.segment_stiffness();
@@ -48,7 +60,10 @@ pub fn fastest_rate(cable: &Cable, env: &Environment, contact: Option<&ContactPa
         }
         let segs = if i == n { 1.0 } else { 2.0 };
         let kappa = (2.0 * segs * k + bend) / m;
-        let damp = 2.0 * segs * c / m;
+        let mut damp = 2.0 * segs * c / m;
+        if i == n && cable.has_end_body() {
+            damp += crate::forces::end_body::drag_rate(&cable.end_body, env.density, speed) / m;
+        }
         let disc = damp * damp / 4.0 - kappa;
         let rate = if disc > 0.0 { damp / 2.0 + disc.sqrt() } else { kappa.sqrt() };
         worst = worst.max(rate);
@@ -67,7 +82,12 @@ pub fn fastest_rate(cable: &Cable, env: &Environment, contact: Option<&ContactPa
 
 /// The RK4 automatic step, s: `0.9 · 2.5 / |λ|max`.
 pub fn rk4_auto(cable: &Cable, env: &Environment, contact: Option<&ContactParameters>) -> f64 {
-    0.9 * 2.5 / fastest_rate(cable, env, contact)
+    rk4_auto_in_stream(cable, env, contact, 0.0)
+}
+
+/// The RK4 automatic step with the end body's drag at relative stream speed `speed` (m/s).
+pub fn rk4_auto_in_stream(cable: &Cable, env: &Environment, contact: Option<&ContactParameters>, speed: f64) -> f64 {
+    0.9 * 2.5 / fastest_rate_in_stream(cable, env, contact, speed)
 }
 
 /// The implicit automatic step, s: `min(0.01, output_interval)`.

@@ -9,7 +9,13 @@
 //! stiffness). Seeds: [`seed::straight`] along the estimated line of pull, or
 //! [`seed::catenary`] between two held ends.
 
+//!
+//! [`find_equilibrium`] wraps it in a sequence of strategies for the hard cases (other seeds,
+//! continuation in the weight, pseudo-time relaxation), and reports which one found it.
+
+mod equilibrium;
 pub mod seed;
 mod steady;
 
+pub use equilibrium::{find_equilibrium, EquilibriumParameters, EquilibriumReport, Method};
 pub use steady::{solve_steady, SteadyParameters, SteadyReport};

@@ -51,6 +51,36 @@ fn rigid_motion(system: &CableSystem, t: f64, x: &[Vec3], v: &mut [Vec3], a: &mu
     }
 }
 
+/// Adds the flow's gradient to the stiffness: the drag depends on position through the fluid
+/// velocity there, `∂F_i/∂x_i += (∂F/∂v_r)_i ∂u/∂x(x_i)`, with ∂u/∂x by central differences of
+/// the field over `h` = 1e-4 of the cable length (at least 0.1 mm, at most 1 cm): on a gridded
+/// field this is the gradient across the cell, which keeps Newton converging there.
+fn add_flow_gradient(system: &CableSystem, t: f64, x: &[Vec3], ws: &mut Workspace) {
+    let h = (1e-4 * system.cable.properties.length).clamp(1e-4, 1e-2);
+    let n = x.len();
+    let mut plus = vec![Vec3::zeros(); n];
+    let mut minus = vec![Vec3::zeros(); n];
+    let mut up = vec![Vec3::zeros(); n];
+    let mut um = vec![Vec3::zeros(); n];
+    let mut grad = vec![Mat3::zeros(); n];
+    for k in 0..3 {
+        let mut e = Vec3::zeros();
+        e[k] = h;
+        for i in 0..n {
+            plus[i] = x[i] + e;
+            minus[i] = x[i] - e;
+        }
+        system.flow.velocities(t, &plus, &mut up);
+        system.flow.velocities(t, &minus, &mut um);
+        for i in 0..n {
+            grad[i].set_column(k, &((up[i] - um[i]) / (2.0 * h)));
+        }
+    }
+    for i in system.free_nodes() {
+        ws.stiffness.diag[i] += ws.drag_jacobian[i] * grad[i];
+    }
+}
+
 /// Residual (force imbalance) of the free nodes; returns (2-norm, max-norm).
 fn residual(
     system: &CableSystem,
@@ -64,6 +94,9 @@ fn residual(
     rigid_motion(system, t, &state.positions, &mut state.velocities, acc);
     system.apply_boundary(t, &mut state.positions, &mut state.velocities);
     system.evaluate(t, &state.positions, &state.velocities, ws, jacobian);
+    if jacobian && !system.flow.is_uniform() {
+        add_flow_gradient(system, t, &state.positions, ws);
+    }
     let (mut sum, mut max) = (0.0, 0.0f64);
     for i in system.free_nodes() {
         let r = ws.forces[i] - ws.masses[i].apply(&acc[i]);

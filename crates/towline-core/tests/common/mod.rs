@@ -1,7 +1,7 @@
 //! Shared problems and independent references for the validation tests.
 #![allow(dead_code)]
 
-use towline_core::cable::{Cable, CableProperties, CableState, EndBody, EndCondition};
+use towline_core::cable::{Cable, CableProperties, CableState, DragLaw, EndBody, EndCondition};
 use towline_core::environment::Environment;
 use towline_core::Vec3;
 
@@ -26,6 +26,7 @@ pub fn tank_cable(segments: usize) -> Cable {
         added_mass: 0.5,
         drag_coefficients: [1.05, 0.0, 0.1],
         drag_areas: [0.0036, 0.0036, 0.0036],
+        drag_law: DragLaw::PerAxis,
     };
     Cable::new(props, body, segments, EndCondition::Free).unwrap()
 }

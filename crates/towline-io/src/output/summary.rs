@@ -61,6 +61,12 @@ pub struct Summary {
     pub error: Option<RunError>,
     /// Time steps taken.
     pub steps: usize,
+    /// Steps rejected by the adaptive error control and taken again smaller.
+    pub rejected_steps: usize,
+    /// Smallest step taken, s.
+    pub smallest_step: f64,
+    /// Largest step taken, s.
+    pub largest_step: f64,
     /// Newton iterations in all (implicit integrator).
     pub newton_iterations: usize,
     /// Static-solver iterations for `initial.shape = "steady"`.
@@ -69,8 +75,11 @@ pub struct Summary {
     pub wall_time_s: f64,
     /// Integrator name.
     pub integrator: String,
-    /// Time step used, s.
+    /// Time step used, s: the fixed step, RK4's automatic one, or for adaptive implicit steps
+    /// the first step tried (see `smallest_step`, `largest_step`).
     pub time_step: f64,
+    /// How the step was chosen: `"fixed"`, `"rk4-rule"` or `"adaptive"`.
+    pub step_control: String,
     /// Simulated time reached, s.
     pub final_time: f64,
     /// Number of segments.

@@ -8,7 +8,7 @@
 use super::model::{Scenario, TimeStep};
 use crate::error::ScenarioError;
 use towline_core::cable::{Cable, EndCondition};
-use towline_core::integrate::{step_size, IntegratorKind};
+use towline_core::integrate::{step_size, AdaptiveParameters, IntegratorKind, StepControl};
 
 /// The most time steps one run may take (about a day of computing for a 60-segment cable).
 pub const MAX_STEPS: f64 = 1e9;
@@ -49,8 +49,26 @@ impl Scenario {
         let contact = (self.vehicle.model.has_surface() && self.contact.enabled).then_some(&self.contact.parameters);
         match (self.simulation.time_step, self.simulation.integrator) {
             (TimeStep::Fixed(dt), _) => dt,
-            (TimeStep::Auto, IntegratorKind::Rk4) => step_size::rk4_auto(cable, &self.environment, contact),
+            (TimeStep::Auto, IntegratorKind::Rk4) => {
+                // The stream past the end body is at most the vehicle's speed plus the current.
+                step_size::rk4_auto_in_stream(cable, &self.environment, contact, self.vehicle.speed + self.current.norm())
+            }
             (TimeStep::Auto, IntegratorKind::Implicit) => step_size::implicit_auto(self.simulation.output_interval),
+        }
+    }
+
+    /// How the run chooses its steps: fixed (a numeric `time_step`, or RK4's automatic rule), or
+    /// adaptive (`"auto"` with the implicit integrator: docs/theory.md "Adaptive implicit steps").
+    pub fn step_control(&self, cable: &Cable) -> StepControl {
+        let sim = &self.simulation;
+        match (sim.time_step, sim.integrator) {
+            (TimeStep::Auto, IntegratorKind::Implicit) => StepControl::Adaptive(AdaptiveParameters {
+                tolerance: sim.tolerance,
+                initial_step: 1e-3f64.min(sim.output_interval),
+                max_step: sim.output_interval,
+                ..AdaptiveParameters::default()
+            }),
+            _ => StepControl::Fixed(self.time_step(cable)),
         }
     }
 

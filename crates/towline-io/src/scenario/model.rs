@@ -328,6 +328,9 @@ pub struct SimulationSpec {
     pub output_interval: f64,
     /// `rho_infinity`: high-frequency damping of the implicit integrator, in [0, 1].
     pub rho_infinity: f64,
+    /// `tolerance`: the local position error allowed per adaptive implicit step, as a fraction
+    /// of the cable length (`time_step = "auto"` with the implicit integrator).
+    pub tolerance: f64,
     /// `steady_tolerance`: node speed relative to the vehicle below which the cable counts
     /// as steady, m/s.
     pub steady_tolerance: f64,
@@ -345,6 +348,7 @@ impl Default for SimulationSpec {
             integrator: IntegratorKind::Implicit,
             output_interval: 0.05,
             rho_infinity: towline_core::integrate::GeneralizedAlphaParameters::default().rho_infinity,
+            tolerance: towline_core::integrate::adaptive::DEFAULT_TOLERANCE,
             steady_tolerance: 1e-3,
             vtk: true,
         }

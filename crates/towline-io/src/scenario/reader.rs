@@ -4,7 +4,7 @@
 use super::model::*;
 use super::{Override, MAX_NAME_CHARS};
 use crate::error::ScenarioError;
-use towline_core::cable::{CableProperties, EndBody, InternalDamping, DEFAULT_SEGMENTS};
+use towline_core::cable::{CableProperties, DragLaw, EndBody, InternalDamping, DEFAULT_SEGMENTS};
 use towline_core::environment::Environment;
 use towline_core::integrate::IntegratorKind;
 use towline_core::Vec3;
@@ -258,6 +258,15 @@ pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> 
         added_mass: b.number("added_mass", d.added_mass, Rule::NonNegative)?,
         drag_coefficients: b.vec3("drag_coefficients", d.drag_coefficients, Rule::NonNegative)?,
         drag_areas: b.vec3("drag_areas", d.drag_areas, Rule::NonNegative)?,
+        drag_law: {
+            let (law, raw) = b.string("drag_law", d.drag_law.name())?;
+            one_of(&b, "drag_law", &law, raw, &[DragLaw::Isotropic.name(), DragLaw::PerAxis.name()])?;
+            if law == DragLaw::PerAxis.name() {
+                DragLaw::PerAxis
+            } else {
+                DragLaw::Isotropic
+            }
+        },
     };
     let anchor = match b.raw("anchor") {
         None => None,
@@ -653,10 +662,14 @@ fn read_simulation(root: &mut Section) -> Result<SimulationSpec, ScenarioError> 
     let integrator = if integrator == "rk4" { IntegratorKind::Rk4 } else { IntegratorKind::Implicit };
     let output_interval = s.number("output_interval", d.output_interval, Rule::Positive)?;
     let rho_infinity = s.number("rho_infinity", d.rho_infinity, Rule::UnitInterval)?;
+    let tolerance = s.number("tolerance", d.tolerance, Rule::Positive)?;
+    if tolerance > 0.01 {
+        return Err(s.error("tolerance", tolerance, "must be at most 0.01 (a fraction of the cable length per step)"));
+    }
     let steady_tolerance = s.number("steady_tolerance", d.steady_tolerance, Rule::Positive)?;
     let vtk = s.boolean("vtk", d.vtk)?;
     s.finish()?;
-    Ok(SimulationSpec { duration, time_step, integrator, output_interval, rho_infinity, steady_tolerance, vtk })
+    Ok(SimulationSpec { duration, time_step, integrator, output_interval, rho_infinity, tolerance, steady_tolerance, vtk })
 }
 
 #[cfg(test)]
