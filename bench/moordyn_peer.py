@@ -95,22 +95,29 @@ def run_moordyn(dt, folder):
     return wall, shape
 
 
-def run_towline(exe, integrator, dt, folder, steady_start=False, duration=T_END):
-    out = os.path.join(folder, f"towline-{integrator}-{dt}-{steady_start}")
+def run_towline(exe, integrator, dt, folder, steady_start=False, duration=T_END, output_interval=1.0):
+    out = os.path.join(folder, f"towline-{integrator}-{dt}-{steady_start}-{output_interval}")
     args = [
         exe, "run", "--quiet", "--out", out,
+        # No vehicle: the tow point held still at the origin in a uniform current.
+        "--set", "vehicle.model=none",
+        "--set", "vehicle.tow_point=[0.0, 0.0, 0.0]",
+        "--set", "flow.model=uniform",
         "--set", "vehicle.motion.type=fixed",
         "--set", f"environment.current=[{U}, 0.0, 0.0]",
         "--set", f"simulation.integrator={integrator}",
         "--set", f"simulation.time_step={dt}",
         "--set", f"simulation.duration={duration}",
-        "--set", "simulation.output_interval=1.0",
-        "--set", "simulation.vtk=false",
+        "--set", f"simulation.output_interval={output_interval}",
+        "--set", f"simulation.vtk={'true' if output_interval < 1.0 else 'false'}",
         "--set", f"initial.shape={'steady' if steady_start else 'straight'}",
     ]
+    started = time.perf_counter()
     subprocess.run(args, check=True, stdout=subprocess.DEVNULL)
+    whole = time.perf_counter() - started
     with open(os.path.join(out, "summary.json")) as f:
         summary = json.load(f)
+    summary["whole_process_s"] = whole
     shape = []
     with open(os.path.join(out, "final_shape.csv")) as f:
         next(f)
@@ -136,7 +143,7 @@ def main():
     exe = os.path.abspath(a.towline)
     rk4_dt = a.moordyn_dt
     with tempfile.TemporaryDirectory() as tmp:
-        md, rk, im = [], [], []
+        md, rk, im, auto, whole = [], [], [], [], []
         for _ in range(a.repeats):
             w, md_shape = run_moordyn(a.moordyn_dt, tmp)
             md.append(w)
@@ -144,6 +151,12 @@ def main():
             rk.append(w)
             w, im_shape, im_sum = run_towline(exe, "implicit", a.implicit_dt, tmp)
             im.append(w)
+            w, auto_shape, auto_sum = run_towline(exe, "implicit", "auto", tmp)
+            auto.append(w)
+            # The whole process as a user runs it: start-up, static solve, stepping, and every
+            # output file (frames every 0.05 s with VTK), against MoorDyn's stepping loop alone.
+            _, _, w_sum = run_towline(exe, "implicit", "auto", tmp, output_interval=0.05)
+            whole.append(w_sum["whole_process_s"])
         _, converged, st_sum = run_towline(exe, "implicit", a.implicit_dt, tmp, steady_start=True, duration=a.implicit_dt)
     per_s = lambda w: statistics.median(w) / T_END
     r = {
@@ -157,6 +170,12 @@ def main():
         "towline_implicit_wall_per_sim_s": per_s(im),
         "speedup_rk4_vs_moordyn": per_s(md) / per_s(rk),
         "speedup_implicit_vs_moordyn": per_s(md) / per_s(im),
+        "towline_auto_wall_per_sim_s": per_s(auto),
+        "speedup_auto_vs_moordyn": per_s(md) / per_s(auto),
+        "towline_auto_steps": auto_sum["steps"],
+        "towline_whole_process_s": statistics.median(whole),
+        "speedup_whole_process_vs_moordyn_loop": statistics.median(md) / statistics.median(whole),
+        "shape_diff_auto_vs_converged_m": max_diff(auto_shape, converged),
         "implicit_step_over_rk4_step": a.implicit_dt / rk4_dt,
         "shape_diff_implicit_vs_converged_m": max_diff(im_shape, converged),
         "shape_diff_rk4_vs_converged_m": max_diff(rk_shape, converged),
@@ -172,12 +191,21 @@ def main():
     print(f"{'MoorDyn 2.7 RK4':<28}{a.moordyn_dt:>10.1e}{per_s(md):>16.4f}{1.0:>17.2f}x")
     print(f"{'towline RK4':<28}{rk4_dt:>10.1e}{per_s(rk):>16.4f}{r['speedup_rk4_vs_moordyn']:>17.2f}x")
     print(f"{'towline implicit (gen-alpha)':<28}{a.implicit_dt:>10.1e}{per_s(im):>16.5f}{r['speedup_implicit_vs_moordyn']:>17.1f}x")
+    print(f"{'towline implicit, adaptive':<28}{'auto':>10}{per_s(auto):>16.5f}{r['speedup_auto_vs_moordyn']:>17.1f}x  ({auto_sum['steps']} steps)")
+    print(f"whole towline process (start-up, static solve, stepping, all files incl. 401 VTK frames): {r['towline_whole_process_s']:.3f} s "
+          f"for {T_END:.0f} s simulated; MoorDyn's stepping loop alone {statistics.median(md):.2f} s: {r['speedup_whole_process_vs_moordyn_loop']:.0f}x")
     print(f"final shape, max node distance: implicit vs converged {r['shape_diff_implicit_vs_converged_m']:.2e} m "
           f"({100 * r['shape_diff_implicit_vs_converged_m'] / L:.4f}% of L); RK4 vs converged {r['shape_diff_rk4_vs_converged_m']:.2e} m; "
           f"MoorDyn vs converged {r['shape_diff_moordyn_vs_converged_m']:.2e} m; MoorDyn vs towline RK4 {r['shape_diff_moordyn_vs_towline_rk4_m']:.2e} m")
     print(f"towline peak resident memory (largest child process): {r['towline_peak_rss_mib']:.1f} MiB")
-    ok = r["speedup_rk4_vs_moordyn"] >= 3.0 and r["speedup_implicit_vs_moordyn"] >= 30.0 and r["shape_diff_implicit_vs_converged_m"] <= 1e-3 * L
-    print("targets (RK4 >= 3x, implicit >= 30x within 0.1% of L):", "met" if ok else "NOT met")
+    ok = (
+        r["speedup_rk4_vs_moordyn"] >= 5.6
+        and r["speedup_implicit_vs_moordyn"] >= 231.0
+        and r["speedup_whole_process_vs_moordyn_loop"] >= 100.0
+        and r["shape_diff_implicit_vs_converged_m"] <= 1e-3 * L
+        and r["shape_diff_auto_vs_converged_m"] <= 1e-3 * L
+    )
+    print("targets (RK4 >= 5.6x, implicit >= 231x, whole process >= 100x, within 0.1% of L):", "met" if ok else "NOT met")
     if a.json:
         with open(a.json, "w") as f:
             json.dump(r, f, indent=2)

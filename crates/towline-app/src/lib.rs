@@ -36,6 +36,7 @@ pub mod foam;
 pub mod geometry;
 pub mod manoeuvre;
 pub mod outcome;
+pub mod regime;
 pub mod run;
 pub mod scenario;
 pub mod state;

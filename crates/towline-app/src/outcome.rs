@@ -71,7 +71,7 @@ impl Outcome {
         put("timeseries.csv", output::write_timeseries(&self.rows).as_bytes())?;
         if scenario.simulation.vtk {
             for (name, contents) in output::write_pvd_series(&self.frames) {
-                put(&name, contents.as_bytes())?;
+                put(&name, &contents)?;
             }
         }
         let title = format!("{} at t = {:.2} s{}", scenario.name, last.time, if self.summary.partial { " (partial)" } else { "" });

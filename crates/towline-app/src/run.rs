@@ -5,9 +5,11 @@
 use crate::advice::advice;
 use crate::case::{describe_import, Case};
 use crate::outcome::Outcome;
+use std::cell::RefCell;
 use std::time::Instant;
 use towline_core::cable::{CableState, EndCondition};
 use towline_core::energy::energies;
+use towline_core::energy_budget::{EnergyBudget, EnergyLedger};
 use towline_core::integrate::{GeneralizedAlpha, GeneralizedAlphaParameters, Integrator, IntegratorKind, Rk4, StepControl};
 use towline_core::simulation::{self, RunParameters, RunReport};
 use towline_core::statics::{find_equilibrium, seed, EquilibriumParameters, Method};
@@ -29,6 +31,23 @@ pub trait Observer {
     fn note(&mut self, _message: &str) {}
 }
 
+/// Forwards to an observer and keeps the notes (they go into the outcome too).
+struct Collecting<'a> {
+    inner: &'a mut dyn Observer,
+    notes: Vec<String>,
+}
+
+impl Observer for Collecting<'_> {
+    fn progress(&mut self, elapsed: f64, duration: f64) -> bool {
+        self.inner.progress(elapsed, duration)
+    }
+
+    fn note(&mut self, message: &str) {
+        self.notes.push(message.to_string());
+        self.inner.note(message);
+    }
+}
+
 /// An observer that shows nothing and never stops a run.
 #[derive(Debug, Default, Clone, Copy)]
 pub struct Silent;
@@ -47,7 +66,7 @@ impl Recorder {
         Self { ws: system.workspace(), frames: Vec::new(), rows: Vec::new() }
     }
 
-    fn record(&mut self, system: &CableSystem, s: &CableState) {
+    fn record(&mut self, system: &CableSystem, s: &CableState, budget: EnergyBudget) {
         let e = energies(system, s, &mut self.ws);
         let pose = self.ws.pose;
         let n = s.nodes();
@@ -71,6 +90,7 @@ impl Recorder {
             potential_energy: e.potential,
             tow_force,
             tow_power: tow_force.dot(&s.velocities[0]),
+            budget,
         });
         self.frames.push(Frame {
             time: s.time,
@@ -147,6 +167,8 @@ struct Totals {
 /// Runs `case`, reporting to `observer`; the outcome holds the results in memory and, for a
 /// run that stopped early, the error with the step and Newton counts up to it.
 pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
+    let mut collecting = Collecting { inner: observer, notes: case.notes().to_vec() };
+    let observer = &mut collecting;
     let scenario = &case.scenario;
     let system = case.system();
     let sim = &scenario.simulation;
@@ -157,15 +179,14 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
     };
     let started = Instant::now();
     let mut state = initial_state(&system, scenario.initial);
-    let mut notes: Vec<String> = case.notes().to_vec();
     let mut report = RunReport::default();
     let static_iterations = match scenario.initial {
         InitialShape::Steady => static_solve(&system, &mut state, observer),
         InitialShape::Straight => 0,
     };
-    let mut error: Option<TowlineError> = None;
     let mut recorder = Recorder::new(&system);
-    if error.is_none() {
+    let ledger = RefCell::new(EnergyLedger::new(&system, &state));
+    let error: Option<TowlineError> = {
         let mut integrator: Box<dyn Integrator> = match sim.integrator {
             IntegratorKind::Rk4 => Box::new(Rk4::new(&system)),
             IntegratorKind::Implicit => Box::new(GeneralizedAlpha::new(
@@ -176,23 +197,34 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
         let params =
             RunParameters { duration: sim.duration, time_step: dt, output_interval: sim.output_interval, limits: Default::default() };
         let t0 = state.time;
-        let result = simulation::run_controlled(
+        let result = simulation::run_stepping(
             &system,
             &mut state,
             integrator.as_mut(),
             &params,
             &control,
+            &mut |s: &CableState| ledger.borrow_mut().step(&system, s),
             &mut |s: &CableState, _: &RunReport| {
-                recorder.record(&system, s);
+                let budget = {
+                    let mut l = ledger.borrow_mut();
+                    l.catch_up(&system, s);
+                    l.budget()
+                };
+                recorder.record(&system, s, budget);
                 observer.progress(s.time - t0, sim.duration)
             },
             &mut report,
         );
-        error = result.err();
-    }
+        result.err()
+    };
     // The state is the last good one; make sure it is the last frame.
+    let budget = {
+        let mut l = ledger.into_inner();
+        l.catch_up(&system, &state);
+        l.budget()
+    };
     if recorder.frames.last().map(|f| f.time) != Some(state.time) {
-        recorder.record(&system, &state);
+        recorder.record(&system, &state, budget);
     }
     let step_control = match (control, sim.integrator) {
         (StepControl::Adaptive(_), _) => "adaptive",
@@ -205,6 +237,13 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
         let (clearance, attached) = clearance(&system, surface.as_ref(), &state);
         summary.min_clearance = Some(clearance);
         summary.attached_length = Some(attached);
+    }
+    let wake_drag = if budget.drag_work != 0.0 { (budget.drag_work_wake / budget.drag_work).abs() } else { 0.0 };
+    if let Some(e) = crate::regime::evidence(case, &state, &recorder.frames, wake_drag) {
+        let (regime, why) = crate::regime::classify(&e, &crate::regime::RegimeCriteria::default());
+        summary.regime = Some(regime.name().to_string());
+        summary.regime_reason = Some(why);
+        summary.regime_evidence = Some(e.into());
     }
     if let Some(f) = case.imported().first() {
         // The share of the cable outside the fields' data, over the recorded frames.
@@ -225,7 +264,6 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
                 describe_import(f)
             );
             observer.note(&m);
-            notes.push(m);
         }
     }
     let pose = system.motion.pose(state.time);
@@ -240,7 +278,7 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
         time_step: dt,
         segment_length: case.cable.segment_length,
         shape_body,
-        notes,
+        notes: collecting.notes,
     }
 }
 
@@ -288,6 +326,10 @@ fn summarise(case: &Case, state: &CableState, recorder: &Recorder, totals: &Tota
         step_control: totals.step_control.to_string(),
         final_time: state.time,
         segments: n,
+        energy: row.budget.into(),
+        regime: None,
+        regime_reason: None,
+        regime_evidence: None,
     }
 }
 

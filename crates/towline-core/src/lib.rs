@@ -22,6 +22,7 @@
 pub mod blocktri;
 pub mod cable;
 pub mod energy;
+pub mod energy_budget;
 pub mod environment;
 pub mod error;
 pub mod flow;

@@ -88,6 +88,22 @@ pub fn run_controlled(
     on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
     report: &mut RunReport,
 ) -> Result<(), TowlineError> {
+    run_stepping(system, state, integrator, params, control, &mut |_| {}, on_output, report)
+}
+
+/// [`run_controlled`], calling `on_step` after every accepted step (e.g. to integrate an energy
+/// budget, `crate::energy_budget`).
+#[allow(clippy::too_many_arguments)]
+pub fn run_stepping(
+    system: &CableSystem,
+    state: &mut CableState,
+    integrator: &mut dyn Integrator,
+    params: &RunParameters,
+    control: &StepControl,
+    on_step: &mut dyn FnMut(&CableState),
+    on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
+    report: &mut RunReport,
+) -> Result<(), TowlineError> {
     let t_start = state.time;
     let t_end = t_start + params.duration;
     let l0 = system.cable.segment_length;
@@ -132,6 +148,7 @@ pub fn run_controlled(
             state.copy_from(&last_good);
             return Err(e);
         }
+        on_step(state);
         k += 1;
         report.steps += 1;
         report.newton_iterations += info.iterations;

@@ -26,7 +26,15 @@ fn cable() -> Cable {
         tangential_drag: 0.0,
         ..CableProperties::default()
     };
-    let body = EndBody { mass: 0.3, volume: 1e-4, drag_coefficients: [0.0, 1.0, 0.0], ..EndBody::default() };
+    // The per-axis law, with which this transient keeps every segment taut (with the isotropic
+    // law's larger body drag the error stops falling near 1e-8 m, the mark of a kink).
+    let body = EndBody {
+        mass: 0.3,
+        volume: 1e-4,
+        drag_coefficients: [0.0, 1.0, 0.0],
+        drag_law: towline_core::cable::DragLaw::PerAxis,
+        ..EndBody::default()
+    };
     Cable::new(props, body, 5, EndCondition::Free).unwrap()
 }
 

@@ -9,6 +9,12 @@ use towline_core::Vec3;
 pub trait BodyField: Send + Sync {
     /// Fluid velocity relative to the body (m/s, body frame) at body-frame point `p` (m).
     fn relative_velocity(&self, p: &Vec3) -> Vec3;
+
+    /// The part of [`Self::relative_velocity`] induced by a propeller (m/s, body frame): what
+    /// the energy budget books as exchanged with the jet. Zero for a field without one.
+    fn propeller_velocity(&self, _p: &Vec3) -> Vec3 {
+        Vec3::zeros()
+    }
 }
 
 /// The undisturbed stream relative to the body: `−V − Ω × x` (towline_core::onset).

@@ -404,6 +404,13 @@ impl SuboffFlow {
         self.profiles[k as usize].as_ref()
     }
 
+    /// The hull boundary layer's thickness δ at the station under body-frame point `p`, m, where
+    /// the layer covers it (nose to tail).
+    pub fn boundary_layer_thickness(&self, p: &Vec3) -> Option<f64> {
+        let h = HullSurface.query(p);
+        self.profile_near(-h.closest.x).map(|q| q.thickness())
+    }
+
     /// Whether `p` lies inside the vehicle (cheap for the hull: ρ < r(s)).
     fn inside(&self, p: &Vec3) -> bool {
         let s = -p.x;
@@ -542,6 +549,13 @@ impl BodyField for SuboffFlow {
         match &self.grid {
             Some(g) if g.contains(p) => g.sample(p),
             _ => self.direct(p),
+        }
+    }
+
+    fn propeller_velocity(&self, p: &Vec3) -> Vec3 {
+        match &self.propeller {
+            Some(d) if !self.inside(p) => d.induced(p),
+            _ => Vec3::zeros(),
         }
     }
 }

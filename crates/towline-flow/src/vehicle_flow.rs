@@ -205,6 +205,17 @@ impl DisturbanceTrack {
         }
     }
 
+    /// The propeller's part of the disturbance (body frame, m/s) at `p` for weights `w`.
+    pub fn propeller(&self, w: &Weights, p: &Vec3) -> Vec3 {
+        let (a, b, lambda) = *w;
+        let pa = self.fields[a].field.propeller_velocity(p);
+        if a == b || lambda == 0.0 {
+            pa
+        } else {
+            pa * (1.0 - lambda) + self.fields[b].field.propeller_velocity(p) * lambda
+        }
+    }
+
     /// The state vector of a pose relative to water moving at `current` (frame E).
     pub fn state_of(&self, pose: &Pose, current: &Vec3) -> StateVector {
         let inv = pose.rotation.inverse();
@@ -244,6 +255,15 @@ impl FlowField for VehicleFlow {
         for (x, o) in points.iter().zip(out.iter_mut()) {
             let d = self.track.disturbance(&w, &(inv * (x - pose.position)));
             *o = self.current + pose.rotation * d;
+        }
+    }
+
+    fn propeller_velocities(&self, t: f64, points: &[Vec3], out: &mut [Vec3]) {
+        let pose = self.motion.pose(t);
+        let w = self.track.weights(t, &self.track.state_of(&pose, &self.current));
+        let inv = pose.rotation.inverse();
+        for (x, o) in points.iter().zip(out.iter_mut()) {
+            *o = pose.rotation * self.track.propeller(&w, &(inv * (x - pose.position)));
         }
     }
 }

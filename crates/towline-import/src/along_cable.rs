@@ -74,6 +74,10 @@ impl FlowField for AlongCable {
     fn free_stream(&self, t: f64) -> Option<Vec3> {
         self.inner.free_stream(t)
     }
+
+    fn propeller_velocities(&self, t: f64, points: &[Vec3], out: &mut [Vec3]) {
+        self.inner.propeller_velocities(t, points, out)
+    }
 }
 
 #[cfg(test)]

@@ -24,7 +24,7 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     match outcome.failure() {
         None => {
             println!(
-                "{}: tow tension {:.3} N, end at [{:.3}, {:.3}, {:.3}] m (body frame), cable angle {:.2}°, steady: {}; {} steps of {:.3e} s in {:.2} s; results in {}",
+                "{}: tow tension {:.3} N, end at [{:.3}, {:.3}, {:.3}] m (body frame), cable angle {:.2}°, steady: {}; {} steps {} in {:.2} s; results in {}",
                 scenario.name,
                 summary.tow_tension,
                 summary.end_position_body[0],
@@ -33,7 +33,7 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
                 summary.cable_angle_deg,
                 summary.steady,
                 summary.steps,
-                outcome.time_step,
+                step_words(summary),
                 summary.wall_time_s,
                 dir
             );
@@ -43,5 +43,14 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
             let kept = committed.kept.map_or(String::new(), |k| format!("; the complete results in {} were kept", k.display()));
             Err(Failure::RunFailed(format!("{e}. Partial results (summary.json has \"partial\": true) in {dir}{kept}")))
         }
+    }
+}
+
+/// How the steps were taken, in words: "of 1.000e-4 s", or for adaptive steps their range.
+fn step_words(summary: &towline_io::output::Summary) -> String {
+    if summary.step_control == "adaptive" {
+        format!("(adaptive, {:.3e}–{:.3e} s, {} rejected)", summary.smallest_step, summary.largest_step, summary.rejected_steps)
+    } else {
+        format!("of {:.3e} s", summary.time_step)
     }
 }

@@ -73,7 +73,8 @@ fn default_run_is_the_spec_example_and_writes_every_result_file() {
     let files: Vec<&str> = pvd.lines().filter_map(|l| l.split("file=\"").nth(1)).map(|r| r.trim_end_matches("\"/>")).collect();
     assert_eq!(files.len(), 601);
     for f in [files[0], files[600]] {
-        let vtp = std::fs::read_to_string(out.join(f)).unwrap();
+        let bytes = std::fs::read(out.join(f)).unwrap();
+        let vtp = String::from_utf8_lossy(&bytes);
         assert!(vtp.contains("NumberOfPoints=\"61\"") && vtp.contains("Name=\"tension\""));
     }
     let leftovers: Vec<_> = std::fs::read_dir(out.parent().unwrap())

@@ -28,4 +28,11 @@ pub trait FlowField: Send + Sync {
     fn free_stream(&self, _t: f64) -> Option<Vec3> {
         None
     }
+
+    /// Writes the part of the velocity at `points` induced by a propeller (frame E, m/s) into
+    /// `out`: what the energy budget books as exchanged with the jet (docs/theory.md "Energy
+    /// budget"). Zero for a field without one.
+    fn propeller_velocities(&self, _t: f64, _points: &[Vec3], out: &mut [Vec3]) {
+        out.fill(Vec3::zeros());
+    }
 }

@@ -61,6 +61,9 @@ pub struct NodeContact {
     pub damping: Mat3,
     /// Penetration δ, m (0 when not touching).
     pub penetration: f64,
+    /// Frame-E velocity of the surface point under the node, m/s (what the hull's push and
+    /// friction work against, for the energy budget).
+    pub surface_velocity: Vec3,
 }
 
 impl<'a> Contact<'a> {
@@ -77,7 +80,8 @@ impl<'a> Contact<'a> {
         let k = par.stiffness * li;
         let c = 2.0 * par.damping_ratio * (k * mass).sqrt();
         let n = pose.rotation * q.normal;
-        let rel = v - pose.point_velocity(&q.closest);
+        let surface_velocity = pose.point_velocity(&q.closest);
+        let rel = v - surface_velocity;
         let vn = rel.dot(&n);
         let (phi, dphi) = if penetration < DAMPING_ONSET { (penetration / DAMPING_ONSET, 1.0 / DAMPING_ONSET) } else { (1.0, 0.0) };
         // The spring's C¹ onset s(δ) and its slope s'(δ) = φ(δ).
@@ -104,6 +108,7 @@ impl<'a> Contact<'a> {
             stiffness: -lever * n.transpose() * (k * phi - dphi * c * vn),
             damping: -lever * n.transpose() * (phi * c) - slip * (mu_reg * fn_),
             penetration,
+            surface_velocity,
         })
     }
 }

@@ -64,9 +64,14 @@ pub struct GeneralizedAlpha {
     upper: Vec<Mat3>,
     lower: Vec<Mat3>,
     rhs: Vec<Vec3>,
+    /// The last full Newton direction (for the line search).
+    step: Vec<Vec3>,
     saved: CableState,
     saved_acc: Vec<Vec3>,
 }
+
+/// Halvings of Newton steps allowed per attempt (the line search).
+const MAX_BACKTRACKS: usize = 40;
 
 struct Coefficients {
     am: f64,
@@ -105,6 +110,7 @@ impl GeneralizedAlpha {
             upper: vec![Mat3::zeros(); n],
             lower: vec![Mat3::zeros(); n],
             rhs: z.clone(),
+            step: z.clone(),
             saved: CableState::zeros(n, 0.0),
             saved_acc: z,
         }
@@ -139,13 +145,15 @@ impl GeneralizedAlpha {
         }
         let dv_dx = co.gamma / (co.beta * h);
         let da_dx = 1.0 / (co.beta * h * h);
-        let mut residual = f64::INFINITY;
         let mut worst = first;
-        // A segment whose strain sits at the slack/taut kink can make plain Newton jump back and
-        // forth across it; when the update stops shrinking, the update is relaxed.
-        let mut previous_update = f64::INFINITY;
-        let mut relax = 1.0;
-        for iteration in 1..=p.max_iterations {
+        // Newton with a backtracking line search on ‖r‖²: a segment whose strain sits at the
+        // slack/taut kink, or a node at the contact onset, can make plain Newton jump back and
+        // forth across it; a step that does not decrease the residual is halved instead.
+        let mut merit_before = f64::INFINITY;
+        let mut lambda = 1.0;
+        let mut solves = 0;
+        let mut backtracks = 0;
+        loop {
             for i in 0..state.nodes() {
                 if free.contains(&i) {
                     self.a_new[i] = (x1[i] - self.x_tilde[i]) * da_dx;
@@ -155,7 +163,8 @@ impl GeneralizedAlpha {
                 self.va[i] = v1[i] * (1.0 - co.af) + state.velocities[i] * co.af;
             }
             system.evaluate(ta, &self.xa, &self.va, &mut self.ws, true);
-            residual = 0.0;
+            let mut residual: f64 = 0.0;
+            let mut merit = 0.0;
             let ws = &self.ws;
             for i in free.clone() {
                 let am = self.a_new[i] * (1.0 - co.am) + acc[i] * co.am;
@@ -164,58 +173,79 @@ impl GeneralizedAlpha {
                     worst = i;
                 }
                 residual = residual.max(r.amax());
+                merit += r.norm_squared();
                 self.rhs[i] = -r;
-                self.diag[i] =
-                    ws.masses[i].matrix() * ((1.0 - co.am) * da_dx) - (ws.stiffness.diag[i] + ws.damping.diag[i] * dv_dx) * (1.0 - co.af);
-                if i < last {
-                    self.upper[i] = -(ws.stiffness.upper[i] + ws.damping.upper[i] * dv_dx) * (1.0 - co.af);
-                    self.lower[i] = -(ws.stiffness.lower[i] + ws.damping.lower[i] * dv_dx) * (1.0 - co.af);
-                }
             }
-            let failed = Failed { iterations: iteration, residual, node: worst };
+            let failed = Failed { iterations: solves.max(1), residual, node: worst };
+            // Armijo's condition on ‖r‖² along the last direction, whose directional derivative
+            // is −2‖r‖².
+            let sufficient = merit <= (1.0 - 1e-4 * lambda) * merit_before;
+            if solves > 0 && !(merit.is_finite() && sufficient) && backtracks < MAX_BACKTRACKS {
+                lambda *= 0.5;
+                for i in free.clone() {
+                    x1[i] -= self.step[i] * lambda;
+                }
+                backtracks += 1;
+                continue;
+            }
             if !residual.is_finite() {
                 return Err(failed);
             }
-            if solve_in_place(&mut self.diag, &self.upper, &self.lower, &mut self.rhs, first, last).is_err() {
-                return Err(failed);
-            }
-            let update = free.clone().map(|i| self.rhs[i].amax()).fold(0.0, f64::max);
-            if !update.is_finite() {
-                return Err(failed);
-            }
-            if iteration > 2 && update > 0.5 * previous_update {
-                relax = (relax * 0.5f64).max(1.0 / 4096.0);
-            }
-            previous_update = update;
-            for i in free.clone() {
-                x1[i] += self.rhs[i] * relax;
-            }
-            // Converged on the full Newton update; or, where relaxation was needed at a slack/taut
-            // kink, on the relaxed update with a force residual at round-off of the tensions (a
-            // relaxed update alone can be small while the iterate is still far from the solution).
+            // A residual at round-off of the tensions after a shortened step: converged (the
+            // full Newton update there can stay large across a kink).
             let force_scale = self.ws.segments.iter().map(|s| s.force.abs()).fold(1e-3, f64::max);
-            if update < p.tolerance || (update * relax < p.tolerance && residual < 1e-7 * force_scale) {
-                // The local error estimate (module docs of super::adaptive): |β − 1/6| h² |Δa|.
-                let mut error: f64 = 0.0;
-                for i in free.clone() {
-                    self.a_new[i] = (x1[i] - self.x_tilde[i]) * da_dx;
-                    v1[i] = self.v_tilde[i] + self.a_new[i] * (co.gamma * h);
-                    // Normal to the cable only: the axial modes are stiff and unresolved at
-                    // these steps (the method damps them); their algorithmic acceleration
-                    // would otherwise drive the estimate.
-                    let q = self.ws.tangents[i];
-                    let da = self.a_new[i] - acc[i];
-                    error = error.max((da - q * q.dot(&da)).norm());
-                    acc[i] = self.a_new[i];
+            let settled = lambda < 1.0 && residual < 1e-7 * force_scale;
+            if !settled {
+                if solves == p.max_iterations {
+                    return Err(failed);
                 }
-                state.positions.copy_from_slice(x1);
-                state.velocities.copy_from_slice(v1);
-                state.time = t1;
-                let error = (co.beta - 1.0 / 6.0).abs() * h * h * error;
-                return Ok(Attempt { info: StepInfo { dt: h, iterations: iteration, residual, next: h, ..Default::default() }, error });
+                solves += 1;
+                let ws = &self.ws;
+                for i in free.clone() {
+                    self.diag[i] = ws.masses[i].matrix() * ((1.0 - co.am) * da_dx)
+                        - (ws.stiffness.diag[i] + ws.damping.diag[i] * dv_dx) * (1.0 - co.af);
+                    if i < last {
+                        self.upper[i] = -(ws.stiffness.upper[i] + ws.damping.upper[i] * dv_dx) * (1.0 - co.af);
+                        self.lower[i] = -(ws.stiffness.lower[i] + ws.damping.lower[i] * dv_dx) * (1.0 - co.af);
+                    }
+                }
+                if solve_in_place(&mut self.diag, &self.upper, &self.lower, &mut self.rhs, first, last).is_err() {
+                    return Err(failed);
+                }
+                let update = free.clone().map(|i| self.rhs[i].amax()).fold(0.0, f64::max);
+                if !update.is_finite() {
+                    return Err(failed);
+                }
+                for i in free.clone() {
+                    x1[i] += self.rhs[i];
+                    self.step[i] = self.rhs[i];
+                }
+                merit_before = merit;
+                lambda = 1.0;
+                if update >= p.tolerance {
+                    continue;
+                }
             }
+            // Converged on the full Newton update (or settled, above).
+            // The local error estimate (module docs of super::adaptive): |β − 1/6| h² |Δa|.
+            let mut error: f64 = 0.0;
+            for i in free.clone() {
+                self.a_new[i] = (x1[i] - self.x_tilde[i]) * da_dx;
+                v1[i] = self.v_tilde[i] + self.a_new[i] * (co.gamma * h);
+                // Normal to the cable only: the axial modes are stiff and unresolved at
+                // these steps (the method damps them); their algorithmic acceleration
+                // would otherwise drive the estimate.
+                let q = self.ws.tangents[i];
+                let da = self.a_new[i] - acc[i];
+                error = error.max((da - q * q.dot(&da)).norm());
+                acc[i] = self.a_new[i];
+            }
+            state.positions.copy_from_slice(x1);
+            state.velocities.copy_from_slice(v1);
+            state.time = t1;
+            let error = (co.beta - 1.0 / 6.0).abs() * h * h * error;
+            return Ok(Attempt { info: StepInfo { dt: h, iterations: solves, residual, next: h, ..Default::default() }, error });
         }
-        Err(Failed { iterations: p.max_iterations, residual, node: worst })
     }
 
     fn initialise(&mut self, system: &CableSystem, state: &CableState) {

@@ -56,11 +56,13 @@ pub struct EquilibriumParameters {
     /// Node speed relative to the vehicle below which the relaxation counts as at rest, m/s.
     /// Default 1e-4.
     pub rest_speed: f64,
+    /// The most steps of the relaxation. Default 20 000.
+    pub max_relaxation_steps: usize,
 }
 
 impl Default for EquilibriumParameters {
     fn default() -> Self {
-        Self { newton: SteadyParameters::default(), max_relaxation: 3600.0, rest_speed: 1e-4 }
+        Self { newton: SteadyParameters::default(), max_relaxation: 3600.0, rest_speed: 1e-4, max_relaxation_steps: 20_000 }
     }
 }
 
@@ -124,8 +126,9 @@ pub fn find_equilibrium(
             }
         }
     }
-    // 4. Pseudo-time relaxation from the best shape so far, then Newton.
-    let mut s = best.as_ref().map_or_else(|| start.clone(), |b| b.1.clone());
+    // 4. Pseudo-time relaxation from the seed (Newton's best may be a crumpled shape whose
+    // motion is violent), then Newton.
+    let mut s = start.clone();
     let (time, steps) = relax(system, &mut s, &params);
     let polished = solve_steady(system, &mut s, params.newton);
     let report = match polished {
@@ -172,7 +175,7 @@ fn seed_catenary(system: &CableSystem, t: f64) -> CableState {
 }
 
 /// Integrates in time with maximal numerical damping (ρ∞ = 0) from `state` until the cable is at
-/// rest in the vehicle's frame, and carries the shape back to the starting time (the motion is
+/// rest in the vehicle's frame (or the step or time limit), and carries the shape back to the starting time (the motion is
 /// steady, so the shape in the body frame is the equilibrium's). Returns the simulated time and
 /// steps.
 fn relax(system: &CableSystem, state: &mut CableState, params: &EquilibriumParameters) -> (f64, usize) {
@@ -191,9 +194,9 @@ fn relax(system: &CableSystem, state: &mut CableState, params: &EquilibriumParam
         &mut integrator,
         &run,
         &control,
-        &mut |st, _| {
+        &mut |st, r| {
             rest = st.time > t0 && is_steady(system, st, params.rest_speed);
-            !rest
+            !rest && r.steps < params.max_relaxation_steps
         },
         &mut report,
     );

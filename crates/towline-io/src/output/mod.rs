@@ -20,7 +20,7 @@ pub use output_file::{
 };
 pub use plot::{final_shape_svg, sweep_shapes_svg};
 pub use results_dir::{mark_folder, Committed, ResultsDir};
-pub use summary::{RunError, Summary};
+pub use summary::{EnergySummary, RegimeEvidenceSummary, RunError, Summary};
 pub use tables::{write_final_shape, write_timeseries, TimeseriesRow};
 pub use vtk::write_pvd_series;
 

@@ -1,6 +1,7 @@
 //! `summary.json` (docs/outputs.md).
 
 use serde::Serialize;
+use towline_core::energy_budget::EnergyBudget;
 
 /// Why a run stopped early.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -13,6 +14,60 @@ pub struct RunError {
     pub node: Option<usize>,
     /// Quantity that went bad, where known.
     pub quantity: Option<String>,
+}
+
+/// The energy budget of the run, J (docs/theory.md "Energy budget"; changes over the run).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EnergySummary {
+    /// Work done on the cable at the tow point.
+    pub tow_work: f64,
+    /// Work done on the cable by the moving hull through contact.
+    pub hull_work: f64,
+    /// Work of the added-mass reaction as the cable turns (docs/theory.md "Energy budget").
+    pub added_mass_work: f64,
+    /// Work done by the drag (the sum of the next three).
+    pub drag_work: f64,
+    /// Drag work exchanged with the undisturbed water (and dissipated relative to it).
+    pub drag_work_stream: f64,
+    /// Drag work exchanged with the vehicle's wake and boundary layer (positive: fed in).
+    pub drag_work_wake: f64,
+    /// Drag work exchanged with the propeller jet.
+    pub drag_work_propeller: f64,
+    /// Change of kinetic energy.
+    pub kinetic: f64,
+    /// Change of elastic energy (axial and bending).
+    pub elastic: f64,
+    /// Change of potential energy (weight minus buoyancy).
+    pub potential: f64,
+    /// Dissipated by internal damping.
+    pub damping_loss: f64,
+    /// Dissipated in contact (normal damping and friction).
+    pub contact_loss: f64,
+    /// Work in minus energy gained and lost.
+    pub residual: f64,
+    /// |residual| over the largest term (the tow work in a tow).
+    pub residual_fraction: f64,
+}
+
+impl From<EnergyBudget> for EnergySummary {
+    fn from(b: EnergyBudget) -> Self {
+        Self {
+            tow_work: b.tow_work,
+            hull_work: b.hull_work,
+            added_mass_work: b.added_mass_work,
+            drag_work: b.drag_work,
+            drag_work_stream: b.drag_work_stream,
+            drag_work_wake: b.drag_work_wake,
+            drag_work_propeller: b.drag_work_propeller,
+            kinetic: b.kinetic,
+            elastic: b.elastic,
+            potential: b.potential,
+            damping_loss: b.damping_loss,
+            contact_loss: b.contact_loss,
+            residual: b.residual,
+            residual_fraction: b.residual_fraction,
+        }
+    }
 }
 
 /// The run's headline numbers. Field names are a contract (docs/outputs.md).
@@ -84,4 +139,28 @@ pub struct Summary {
     pub final_time: f64,
     /// Number of segments.
     pub segments: usize,
+    /// The energy budget over the run.
+    pub energy: EnergySummary,
+    /// `"free"`, `"transition"` or `"attached"` (docs/analysis.md "Regimes"); `null` without
+    /// a vehicle.
+    pub regime: Option<String>,
+    /// Why: the criteria that decided it, with their values.
+    pub regime_reason: Option<String>,
+    /// The evidence the class was drawn from; `null` without a vehicle.
+    pub regime_evidence: Option<RegimeEvidenceSummary>,
+}
+
+/// The numbers a regime is drawn from (docs/analysis.md "Regimes").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct RegimeEvidenceSummary {
+    /// Share of the cable's length on the hull at the end.
+    pub contact_length_fraction: f64,
+    /// Share of the second half's frames with any contact.
+    pub contact_frames_fraction: f64,
+    /// Local boundary-layer thickness where the clearance is least, m.
+    pub layer_thickness: f64,
+    /// Share of the cable's length in the wake (|u_rel| < 0.95 U) at the end.
+    pub wake_length_fraction: f64,
+    /// Share of the drag work exchanged with the wake.
+    pub wake_drag_fraction: f64,
 }

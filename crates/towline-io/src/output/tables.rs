@@ -2,6 +2,7 @@
 
 use super::Frame;
 use std::fmt::Write;
+use towline_core::energy_budget::EnergyBudget;
 use towline_core::Vec3;
 
 /// One row of `timeseries.csv`.
@@ -25,6 +26,8 @@ pub struct TimeseriesRow {
     pub tow_force: Vec3,
     /// Power delivered at the tow point, W.
     pub tow_power: f64,
+    /// The energy budget from the start to this time (docs/theory.md "Energy budget").
+    pub budget: EnergyBudget,
 }
 
 /// `final_shape.csv`: `node,s,x,y,z,xb,yb,zb,tension`.
@@ -40,12 +43,12 @@ pub fn write_final_shape(frame: &Frame, segment_length: f64) -> String {
 /// `timeseries.csv`.
 pub fn write_timeseries(rows: &[TimeseriesRow]) -> String {
     let mut out = String::from(
-        "t,tow_x,tow_y,tow_z,end_x,end_y,end_z,tow_tension,kinetic_energy,elastic_energy,potential_energy,tow_force_x,tow_force_y,tow_force_z,tow_power\n",
+        "t,tow_x,tow_y,tow_z,end_x,end_y,end_z,tow_tension,kinetic_energy,elastic_energy,potential_energy,tow_force_x,tow_force_y,tow_force_z,tow_power,tow_work,hull_work,drag_work,drag_work_stream,drag_work_wake,drag_work_propeller,damping_loss,contact_loss,energy_residual\n",
     );
     for r in rows {
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             r.t,
             r.tow.x,
             r.tow.y,
@@ -60,7 +63,16 @@ pub fn write_timeseries(rows: &[TimeseriesRow]) -> String {
             r.tow_force.x,
             r.tow_force.y,
             r.tow_force.z,
-            r.tow_power
+            r.tow_power,
+            r.budget.tow_work,
+            r.budget.hull_work,
+            r.budget.drag_work,
+            r.budget.drag_work_stream,
+            r.budget.drag_work_wake,
+            r.budget.drag_work_propeller,
+            r.budget.damping_loss,
+            r.budget.contact_loss,
+            r.budget.residual
         );
     }
     out

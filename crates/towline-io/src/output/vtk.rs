@@ -8,7 +8,7 @@ use std::fmt::Write;
 
 /// Returns `(relative path, contents)` for the `.pvd` and every `.vtp` file; the `.vtp` files
 /// go in the folder `cable/`.
-pub fn write_pvd_series(frames: &[Frame]) -> Vec<(String, String)> {
+pub fn write_pvd_series(frames: &[Frame]) -> Vec<(String, Vec<u8>)> {
     let mut files = Vec::with_capacity(frames.len() + 1);
     let mut pvd = String::from(
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <Collection>\n",
@@ -19,41 +19,102 @@ pub fn write_pvd_series(frames: &[Frame]) -> Vec<(String, String)> {
         files.push((name, polyline(frame)));
     }
     pvd.push_str("  </Collection>\n</VTKFile>\n");
-    files.insert(0, ("cable.pvd".to_string(), pvd));
+    files.insert(0, ("cable.pvd".to_string(), pvd.into_bytes()));
     files
 }
 
-fn polyline(frame: &Frame) -> String {
+/// The arrays of one frame, in the order they are appended.
+fn arrays(frame: &Frame) -> [(&'static str, &'static str, usize); 6] {
     let n = frame.positions.len();
-    let mut s = String::with_capacity(200 + n * 120);
-    let _ = write!(
-        s,
-        "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <PolyData>\n    <Piece NumberOfPoints=\"{n}\" NumberOfVerts=\"0\" NumberOfLines=\"1\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n"
+    [
+        ("Float64", "", 3 * n),
+        ("Float64", "tension", n),
+        ("Float64", "velocity", 3 * n),
+        ("Float64", "body_position", 3 * n),
+        ("Int64", "connectivity", n),
+        ("Int64", "offsets", 1),
+    ]
+}
+
+/// One frame as VTK XML PolyData with its arrays appended as raw little-endian binary (each
+/// block a UInt32 byte count and the values): no text formatting of numbers, a quarter of the
+/// size of the ASCII form.
+fn polyline(frame: &Frame) -> Vec<u8> {
+    let n = frame.positions.len();
+    let mut offsets = [0usize; 6];
+    let mut at = 0;
+    for (k, (_, _, count)) in arrays(frame).iter().enumerate() {
+        offsets[k] = at;
+        at += 4 + 8 * count;
+    }
+    let array = |k: usize, components: usize| {
+        let (ty, name, _) = arrays(frame)[k];
+        let name = if name.is_empty() { String::new() } else { format!(" Name=\"{name}\"") };
+        let comp = if components > 1 { format!(" NumberOfComponents=\"{components}\"") } else { String::new() };
+        format!("<DataArray type=\"{ty}\"{name}{comp} format=\"appended\" offset=\"{}\"/>", offsets[k])
+    };
+    let head = format!(
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"PolyData\" version=\"0.1\" byte_order=\"LittleEndian\">\n  <PolyData>\n    <Piece NumberOfPoints=\"{n}\" NumberOfVerts=\"0\" NumberOfLines=\"1\" NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n      <Points>\n        {}\n      </Points>\n      <PointData Scalars=\"tension\" Vectors=\"velocity\">\n        {}\n        {}\n        {}\n      </PointData>\n      <Lines>\n        {}\n        {}\n      </Lines>\n    </Piece>\n  </PolyData>\n  <AppendedData encoding=\"raw\">\n   _",
+        array(0, 3),
+        array(1, 1),
+        array(2, 3),
+        array(3, 3),
+        array(4, 1),
+        array(5, 1)
     );
-    for x in &frame.positions {
-        let _ = writeln!(s, "          {} {} {}", x.x, x.y, x.z);
+    let mut out = Vec::with_capacity(head.len() + at + 32);
+    out.extend_from_slice(head.as_bytes());
+    let block = |out: &mut Vec<u8>, values: &mut dyn Iterator<Item = [u8; 8]>, count: usize| {
+        out.extend_from_slice(&((8 * count) as u32).to_le_bytes());
+        for v in values {
+            out.extend_from_slice(&v);
+        }
+    };
+    let vecs = |v: &[towline_core::Vec3]| v.iter().flat_map(|p| [p.x, p.y, p.z]).map(f64::to_le_bytes).collect::<Vec<_>>();
+    block(&mut out, &mut vecs(&frame.positions).into_iter(), 3 * n);
+    block(&mut out, &mut frame.tensions.iter().map(|t| t.to_le_bytes()), n);
+    block(&mut out, &mut vecs(&frame.velocities).into_iter(), 3 * n);
+    block(&mut out, &mut vecs(&frame.body_positions).into_iter(), 3 * n);
+    block(&mut out, &mut (0..n as i64).map(i64::to_le_bytes), n);
+    block(&mut out, &mut std::iter::once((n as i64).to_le_bytes()), 1);
+    out.extend_from_slice(b"\n  </AppendedData>\n</VTKFile>\n");
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use towline_core::Vec3;
+
+    #[test]
+    fn appended_blocks_sit_at_their_offsets_and_hold_the_frame() {
+        let frame = Frame {
+            time: 1.5,
+            positions: vec![Vec3::new(0.0, 0.0, 0.0), Vec3::new(-0.1, 0.0, 0.01), Vec3::new(-0.2, 0.01, 0.02)],
+            body_positions: vec![Vec3::new(1.0, 2.0, 3.0); 3],
+            velocities: vec![Vec3::new(0.5, -0.5, 0.25); 3],
+            tensions: vec![10.0, 9.5, 9.0],
+        };
+        let bytes = polyline(&frame);
+        let marker = b"encoding=\"raw\">\n   _";
+        let start = bytes.windows(marker.len()).position(|w| w == marker).unwrap() + marker.len();
+        let text = String::from_utf8_lossy(&bytes[..start]);
+        let offset = |name: &str| -> usize {
+            let at = text.find(&format!("Name=\"{name}\"")).unwrap();
+            let rest = &text[at..];
+            let o = rest.find("offset=\"").unwrap() + 8;
+            rest[o..o + rest[o..].find('"').unwrap()].parse().unwrap()
+        };
+        let read = |off: usize, k: usize| f64::from_le_bytes(bytes[start + off + 4 + 8 * k..start + off + 12 + 8 * k].try_into().unwrap());
+        let count = |off: usize| u32::from_le_bytes(bytes[start + off..start + off + 4].try_into().unwrap());
+        // Points first, at offset 0: node 2's z.
+        assert_eq!(count(0), 72);
+        assert_eq!(read(0, 8), 0.02);
+        assert_eq!(read(offset("tension"), 1), 9.5);
+        assert_eq!(read(offset("velocity"), 5), 0.25);
+        assert_eq!(read(offset("body_position"), 4), 2.0);
+        let conn = offset("connectivity");
+        assert_eq!(i64::from_le_bytes(bytes[start + conn + 4 + 16..start + conn + 28].try_into().unwrap()), 2);
+        assert!(bytes.ends_with(b"</AppendedData>\n</VTKFile>\n"));
     }
-    s.push_str("        </DataArray>\n      </Points>\n      <PointData Scalars=\"tension\" Vectors=\"velocity\">\n        <DataArray type=\"Float64\" Name=\"tension\" format=\"ascii\">\n");
-    for t in &frame.tensions {
-        let _ = writeln!(s, "          {t}");
-    }
-    s.push_str("        </DataArray>\n        <DataArray type=\"Float64\" Name=\"velocity\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-    for v in &frame.velocities {
-        let _ = writeln!(s, "          {} {} {}", v.x, v.y, v.z);
-    }
-    s.push_str(
-        "        </DataArray>\n        <DataArray type=\"Float64\" Name=\"body_position\" NumberOfComponents=\"3\" format=\"ascii\">\n",
-    );
-    for b in &frame.body_positions {
-        let _ = writeln!(s, "          {} {} {}", b.x, b.y, b.z);
-    }
-    s.push_str("        </DataArray>\n      </PointData>\n      <Lines>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n          ");
-    for i in 0..n {
-        let _ = write!(s, "{i} ");
-    }
-    let _ = write!(
-        s,
-        "\n        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n          {n}\n        </DataArray>\n      </Lines>\n    </Piece>\n  </PolyData>\n</VTKFile>\n"
-    );
-    s
 }
