@@ -24,7 +24,7 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
     match outcome.failure() {
         None => {
             println!(
-                "{}: tow tension {:.3} N, end at [{:.3}, {:.3}, {:.3}] m (body frame), cable angle {:.2}°, steady: {}; {} steps {} in {:.2} s; results in {}",
+                "{}: tow tension {:.3} N, end at [{:.3}, {:.3}, {:.3}] m (body frame), cable angle {:.2}°, steady: {}{}; {} steps {} in {:.2} s; results in {}",
                 scenario.name,
                 summary.tow_tension,
                 summary.end_position_body[0],
@@ -32,6 +32,7 @@ pub fn run(args: &RunArgs) -> Result<(), Failure> {
                 summary.end_position_body[2],
                 summary.cable_angle_deg,
                 summary.steady,
+                summary.regime.as_ref().map_or(String::new(), |r| format!(", {r}")),
                 summary.steps,
                 step_words(summary),
                 summary.wall_time_s,
