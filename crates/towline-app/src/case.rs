@@ -30,7 +30,7 @@ pub struct Case {
     /// The vehicle's flow fields over the manoeuvre (None for a uniform stream).
     pub track: Option<Track>,
     /// The vehicle surface (body frame), if the vehicle has one.
-    pub surface: Option<Box<dyn Surface>>,
+    pub surface: Option<std::sync::Arc<dyn Surface>>,
     /// The contact law, when contact is on.
     pub contact: Option<ContactParameters>,
     /// The tow point in the body frame, m.

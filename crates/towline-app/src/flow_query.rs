@@ -24,7 +24,7 @@ pub struct RelativeFlow {
     state: VehicleState,
     track: Option<DisturbanceTrack>,
     /// The vehicle surface, if any.
-    pub surface: Option<Box<dyn Surface>>,
+    pub surface: Option<std::sync::Arc<dyn Surface>>,
     /// Reference speed U∞ (the onset speed at the body origin), m/s.
     pub speed: f64,
     /// The imported CFD fields, if the flow is imported.

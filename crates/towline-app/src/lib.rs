@@ -37,9 +37,11 @@ pub mod geometry;
 pub mod manoeuvre;
 pub mod outcome;
 pub mod regime;
+pub mod report;
 pub mod run;
 pub mod scenario;
 pub mod state;
+pub mod study;
 pub mod sweep;
 pub mod track;
 

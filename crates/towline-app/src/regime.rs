@@ -205,6 +205,7 @@ impl From<RegimeEvidence> for towline_io::output::RegimeEvidenceSummary {
         Self {
             contact_length_fraction: e.contact_length,
             contact_frames_fraction: e.contact_frames,
+            min_clearance: e.min_clearance,
             layer_thickness: e.layer_thickness,
             wake_length_fraction: e.wake_length,
             wake_drag_fraction: e.wake_drag,

@@ -203,7 +203,7 @@ pub fn run(case: &Case, observer: &mut dyn Observer) -> Outcome {
             integrator.as_mut(),
             &params,
             &control,
-            &mut |s: &CableState| ledger.borrow_mut().step(&system, s),
+            &mut |s: &CableState, evaluated: Option<&Workspace>| ledger.borrow_mut().step(&system, s, evaluated),
             &mut |s: &CableState, _: &RunReport| {
                 let budget = {
                     let mut l = ledger.borrow_mut();

@@ -15,7 +15,11 @@
 //! energy into the cable. The powers are evaluated at the end of every accepted step (sampling
 //! less often aliases the axial oscillations of a lightly damped cable: every 1 ms instead of
 //! every 0.1 ms step left 2.6% of a swing's energy unaccounted) and integrated by the
-//! trapezoidal rule; this costs one force evaluation per step (a fifth of an RK4 step); the energies are exact differences of the states. The
+//! trapezoidal rule. Where the integrator has already evaluated the forces at the new state
+//! (RK4's last stage, Newton's last iterate at ρ∞ = 0: `Integrator::evaluated`) that evaluation
+//! is used; otherwise the ledger evaluates once more. The added-mass term is integrated by the
+//! midpoint rule over each step from the change of the mass matrix, and the energies are
+//! taken only when the budget is read (at the output times); the energies are exact differences of the states. The
 //! residual measures the integrator's own energy error (its numerical damping included) and the
 //! parts of the model the budget leaves out (the rate of the added-mass matrix as the cable
 //! turns, `½ vᵀ Ṁ v`).
@@ -96,6 +100,9 @@ pub struct EnergyBudget {
 pub struct EnergyLedger {
     ws: Workspace,
     jet: Vec<Vec3>,
+    /// Tangents and velocities at the last sample (for the added-mass term).
+    last_q: Vec<Vec3>,
+    last_v: Vec<Vec3>,
     start: [f64; 3],
     last_time: f64,
     last: Powers,
@@ -109,41 +116,61 @@ impl EnergyLedger {
         let mut l = Self {
             ws: system.workspace(),
             jet: vec![Vec3::zeros(); state.nodes()],
+            last_q: vec![Vec3::zeros(); state.nodes()],
+            last_v: state.velocities.clone(),
             start: [0.0; 3],
             last_time: state.time,
             last: Powers::default(),
             sums: Powers::default(),
             energies: [0.0; 3],
         };
-        l.last = l.powers(system, state);
-        l.start = l.energies;
+        system.evaluate(state.time, &state.positions, &state.velocities, &mut l.ws, false);
+        l.last = powers_from(system, state, &l.ws, &mut l.jet);
+        l.last_q.copy_from_slice(&l.ws.tangents);
+        l.start = energies_from(system, state, &l.ws);
+        l.energies = l.start;
         l
     }
 
-    /// Adds the step that ended at `state` (trapezoidal rule on the powers).
-    pub fn step(&mut self, system: &CableSystem, state: &CableState) {
+    /// Adds the step that ended at `state` (trapezoidal rule on the powers); `evaluated`, if
+    /// given, is a workspace already evaluated at `state` (it saves an evaluation).
+    pub fn step(&mut self, system: &CableSystem, state: &CableState, evaluated: Option<&Workspace>) {
         if state.time > self.last_time {
-            self.sample(system, state);
+            let ws = match evaluated {
+                Some(ws) => ws,
+                None => {
+                    system.evaluate(state.time, &state.positions, &state.velocities, &mut self.ws, false);
+                    &self.ws
+                }
+            };
+            let now = powers_from(system, state, ws, &mut self.jet);
+            let added = added_mass_work(ws, &state.velocities, &mut self.last_q, &mut self.last_v);
+            self.add(now, added, state.time);
         }
     }
 
-    /// Brings the budget up to `state` (call at an output time, before [`Self::budget`]).
+    /// Brings the budget up to `state` and takes its energies (call at an output time, before
+    /// [`Self::budget`]): the energies are only needed there, not at every step.
     pub fn catch_up(&mut self, system: &CableSystem, state: &CableState) {
+        system.evaluate(state.time, &state.positions, &state.velocities, &mut self.ws, false);
         if state.time > self.last_time {
-            self.sample(system, state);
+            let now = powers_from(system, state, &self.ws, &mut self.jet);
+            let added = added_mass_work(&self.ws, &state.velocities, &mut self.last_q, &mut self.last_v);
+            self.add(now, added, state.time);
         }
+        self.energies = energies_from(system, state, &self.ws);
     }
 
-    fn sample(&mut self, system: &CableSystem, state: &CableState) {
-        let now = self.powers(system, state);
-        let h = state.time - self.last_time;
+    fn add(&mut self, now: Powers, added_mass: f64, time: f64) {
+        let h = time - self.last_time;
         self.sums.add_scaled(&self.last, 0.5 * h);
         self.sums.add_scaled(&now, 0.5 * h);
+        self.sums.added_mass += added_mass;
         self.last = now;
-        self.last_time = state.time;
+        self.last_time = time;
     }
 
-    /// The budget from the start to the last step added.
+    /// The budget from the start to the last [`Self::catch_up`].
     pub fn budget(&self) -> EnergyBudget {
         let s = &self.sums;
         let [k, e, v] = [0, 1, 2].map(|j| self.energies[j] - self.start[j]);
@@ -167,84 +194,69 @@ impl EnergyLedger {
             residual_fraction: if scale > 0.0 { residual.abs() / scale } else { 0.0 },
         }
     }
-
-    /// The powers at `state`; also stores its energies.
-    fn powers(&mut self, system: &CableSystem, state: &CableState) -> Powers {
-        let (t, x, v) = (state.time, &state.positions, &state.velocities);
-        let ws = &mut self.ws;
-        system.evaluate(t, x, v, ws, false);
-        let cable = system.cable;
-        self.energies = [
-            v.iter().zip(&ws.masses).map(|(v, m)| 0.5 * v.dot(&m.apply(v))).sum(),
-            axial::elastic_energy(cable, &ws.segments)
-                + bending::energy(cable.properties.bending_stiffness, cable.segment_length, &ws.segments),
-            weight::potential_energy(cable, &system.env, x),
-        ];
-        let h = 1e-6;
-        let a0 = (system.tow_kinematics(t + h).1 - system.tow_kinematics(t - h).1) / (2.0 * h);
-        let tow = system.tow_force(ws, &a0).dot(&v[0]);
-        let current = system.flow.free_stream(t);
-        if current.is_some() && !system.flow.is_uniform() {
-            system.flow.propeller_velocities(t, x, &mut self.jet);
-        } else {
-            self.jet.fill(Vec3::zeros());
-        }
-        let mut p = Powers { tow, ..Powers::default() };
-        for i in 0..x.len() {
-            let d = ws.drag[i];
-            p.drag += d.dot(&v[i]);
-            if let Some(c) = current {
-                let jet = self.jet[i];
-                p.drag_propeller += d.dot(&jet);
-                p.drag_wake += d.dot(&(ws.fluid[i] - c - jet));
-            }
-            let contact = &ws.contact[i];
-            if system.contact.is_some() && contact.force != Vec3::zeros() {
-                p.hull += contact.force.dot(&contact.surface_velocity);
-                p.contact -= contact.force.dot(&(v[i] - contact.surface_velocity));
-            }
-        }
-        p.damping = ws.segments.iter().map(|s| (s.force - s.tension) * s.rate).sum();
-        p.added_mass = added_mass_power(ws, v);
-        p
-    }
 }
 
-/// `Σ ½ vᵀ Ṁ v = Σ b (v·q̇)(v·q)`, W, with the tangents' rates from the segments':
-/// `ė = (I − e eᵀ) Δv / l` and, for `q = s/|s|` with `s = e_{i−1} + e_i`, `q̇ = (I − q qᵀ) ṡ / |s|`.
-fn added_mass_power(ws: &Workspace, v: &[Vec3]) -> f64 {
-    let segs = &ws.segments;
-    let n = segs.len();
-    let rate = |j: usize| {
-        let s = &segs[j];
-        if s.length > 0.0 {
-            let dv = v[j + 1] - v[j];
-            (dv - s.unit * s.unit.dot(&dv)) / s.length
-        } else {
-            Vec3::zeros()
-        }
-    };
-    let mut p = 0.0;
-    for i in 0..=n {
-        let m = &ws.masses[i];
-        if m.b == 0.0 {
-            continue;
-        }
-        let q = m.q;
-        let qdot = if i == 0 {
-            rate(0)
-        } else if i == n {
-            rate(n - 1)
-        } else {
-            let s = segs[i - 1].unit + segs[i].unit;
-            let norm = s.norm();
-            if norm < 1e-12 {
-                continue;
-            }
-            let sdot = rate(i - 1) + rate(i);
-            (sdot - q * q.dot(&sdot)) / norm
-        };
-        p += m.b * v[i].dot(&qdot) * v[i].dot(&q);
+/// Kinetic (with added mass), elastic (axial and bending) and potential energy at `state`
+/// from `ws`, evaluated there, J.
+fn energies_from(system: &CableSystem, state: &CableState, ws: &Workspace) -> [f64; 3] {
+    let cable = system.cable;
+    let v = &state.velocities;
+    [
+        v.iter().zip(&ws.masses).map(|(v, m)| 0.5 * v.dot(&m.apply(v))).sum(),
+        axial::elastic_energy(cable, &ws.segments)
+            + bending::energy(cable.properties.bending_stiffness, cable.segment_length, &ws.segments),
+        weight::potential_energy(cable, &system.env, &state.positions),
+    ]
+}
+
+/// The powers at `state` from `ws`, evaluated there; `jet` is scratch for the propeller's
+/// velocities.
+fn powers_from(system: &CableSystem, state: &CableState, ws: &Workspace, jet: &mut [Vec3]) -> Powers {
+    let (t, x, v) = (state.time, &state.positions, &state.velocities);
+    let h = 1e-6;
+    let a0 = (system.tow_kinematics(t + h).1 - system.tow_kinematics(t - h).1) / (2.0 * h);
+    let tow = system.tow_force(ws, &a0).dot(&v[0]);
+    let current = system.flow.free_stream(t);
+    let split = current.is_some() && !system.flow.is_uniform();
+    if split {
+        system.flow.propeller_velocities(t, x, jet);
     }
+    let mut p = Powers { tow, ..Powers::default() };
+    for i in 0..x.len() {
+        let d = ws.drag[i];
+        p.drag += d.dot(&v[i]);
+        if let (true, Some(c)) = (split, current) {
+            let jet = jet[i];
+            p.drag_propeller += d.dot(&jet);
+            p.drag_wake += d.dot(&(ws.fluid[i] - c - jet));
+        }
+    }
+    if system.contact.is_some() {
+        for (c, vi) in ws.contact.iter().zip(v) {
+            if c.force != Vec3::zeros() {
+                p.hull += c.force.dot(&c.surface_velocity);
+                p.contact -= c.force.dot(&(vi - c.surface_velocity));
+            }
+        }
+    }
+    p.damping = ws.segments.iter().map(|s| (s.force - s.tension) * s.rate).sum();
     p
+}
+
+/// The added-mass term over one sample interval, J: `∫ ½ vᵀ Ṁ v dt` by the midpoint rule,
+/// `Σ ½ b ((v̄·q₁)² − (v̄·q₀)²)` with `M = a I + b q qᵀ` and v̄ the mean velocity; updates
+/// `last_q`, `last_v` to the new sample.
+fn added_mass_work(ws: &Workspace, v: &[Vec3], last_q: &mut [Vec3], last_v: &mut [Vec3]) -> f64 {
+    let mut w = 0.0;
+    for i in 0..v.len() {
+        let m = &ws.masses[i];
+        if m.b != 0.0 {
+            let mean = (v[i] + last_v[i]) * 0.5;
+            let (a, b) = (mean.dot(&m.q), mean.dot(&last_q[i]));
+            w += 0.5 * m.b * (a * a - b * b);
+        }
+        last_q[i] = m.q;
+        last_v[i] = v[i];
+    }
+    w
 }

@@ -4,7 +4,7 @@
 use crate::cable::CableState;
 use crate::error::TowlineError;
 use crate::integrate::{DivergenceLimits, Integrator, StepControl, StepInfo};
-use crate::system::CableSystem;
+use crate::system::{CableSystem, Workspace};
 
 /// Parameters of a time-domain run (docs/scenario.md `[simulation]`).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -88,11 +88,12 @@ pub fn run_controlled(
     on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
     report: &mut RunReport,
 ) -> Result<(), TowlineError> {
-    run_stepping(system, state, integrator, params, control, &mut |_| {}, on_output, report)
+    run_stepping(system, state, integrator, params, control, &mut |_, _| {}, on_output, report)
 }
 
-/// [`run_controlled`], calling `on_step` after every accepted step (e.g. to integrate an energy
-/// budget, `crate::energy_budget`).
+/// [`run_controlled`], calling `on_step` after every accepted step with the new state and, where
+/// the integrator has it at no cost, a workspace evaluated there ([`Integrator::evaluated`]; e.g.
+/// to integrate an energy budget, `crate::energy_budget`).
 #[allow(clippy::too_many_arguments)]
 pub fn run_stepping(
     system: &CableSystem,
@@ -100,7 +101,7 @@ pub fn run_stepping(
     integrator: &mut dyn Integrator,
     params: &RunParameters,
     control: &StepControl,
-    on_step: &mut dyn FnMut(&CableState),
+    on_step: &mut dyn FnMut(&CableState, Option<&Workspace>),
     on_output: &mut dyn FnMut(&CableState, &RunReport) -> bool,
     report: &mut RunReport,
 ) -> Result<(), TowlineError> {
@@ -148,7 +149,7 @@ pub fn run_stepping(
             state.copy_from(&last_good);
             return Err(e);
         }
-        on_step(state);
+        on_step(state, integrator.evaluated());
         k += 1;
         report.steps += 1;
         report.newton_iterations += info.iterations;

@@ -47,12 +47,13 @@ impl VehicleModel {
         !matches!(self, Self::None)
     }
 
-    /// The surface for contact and clearance queries (body frame), if the model has one.
-    pub fn surface(&self) -> Option<Box<dyn Surface>> {
+    /// The surface for contact and clearance queries (body frame), if the model has one; one
+    /// per process, shared ([`SuboffSurface::shared`]).
+    pub fn surface(&self) -> Option<std::sync::Arc<dyn Surface>> {
         match self {
             Self::None => None,
-            Self::SuboffAff1 => Some(Box::new(SuboffSurface::aff1())),
-            Self::SuboffAff8 => Some(Box::new(SuboffSurface::aff8())),
+            Self::SuboffAff1 => Some(SuboffSurface::shared(false)),
+            Self::SuboffAff8 => Some(SuboffSurface::shared(true)),
         }
     }
 

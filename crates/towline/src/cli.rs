@@ -21,6 +21,12 @@ pub enum Command {
     Run(RunArgs),
     /// Run a scenario from many tow points sharing one flow field (default: the paper's twelve).
     Sweep(SweepArgs),
+    /// A tow-point study: tow points × conditions × cables × varied keys, in parallel, each run
+    /// classified free / transition / attached (docs/study.md). Without STUDY, the paper's study.
+    Study(StudyArgs),
+    /// Write DIR/report.html for a run's or a study's folder: one self-contained page with the
+    /// scenario, the provenance, the tables and the plots (docs/study.md "Report").
+    Report(ReportArgs),
     /// Write the vehicle's surface as a watertight, outward-oriented binary STL (body frame of
     /// docs/theory.md, metres), for OpenFOAM's snappyHexMesh and ParaView.
     Geometry(GeometryArgs),
@@ -186,6 +192,41 @@ pub struct SweepArgs {
     /// towline then writes beside them and replaces only its own files.
     #[arg(long)]
     pub force: bool,
+}
+
+/// `towline study [STUDY] --out DIR [-j N] [--vary KEY=a,b,c]... [--set KEY=VALUE]...`
+#[derive(Debug, Args)]
+pub struct StudyArgs {
+    /// Study file (TOML, docs/study.md). Without it, the bundled paper study: 12 tow points ×
+    /// 10 conditions × the two Table 1 cables (240 runs).
+    pub study: Option<PathBuf>,
+    /// Output folder: study.csv, study.json, region_map.svg, plots/, runs/<id>/. An earlier
+    /// study's folder: its finished runs are taken over, not run again.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Runs at a time (default: one per core).
+    #[arg(short = 'j', long = "jobs", value_name = "N")]
+    pub jobs: Option<usize>,
+    /// Vary a scenario key over values, e.g. --vary cable.diameter=0.01,0.02; repeat for more
+    /// (the product of all is run).
+    #[arg(long = "vary", value_name = "KEY=a,b,c")]
+    pub vary: Vec<String>,
+    /// Override a scenario key for every run.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Print only the final line.
+    #[arg(long)]
+    pub quiet: bool,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md).
+    #[arg(long)]
+    pub force: bool,
+}
+
+/// `towline report DIR`
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// A folder written by `towline run` or `towline study`.
+    pub dir: PathBuf,
 }
 
 /// `towline run [SCENARIO] [--out DIR] [--set KEY=VALUE]...`

@@ -11,6 +11,7 @@ mod geometry;
 mod outputs;
 mod progress;
 mod run;
+mod study;
 mod sweep;
 
 use clap::Parser;
@@ -37,6 +38,10 @@ fn main() -> ExitCode {
     let result = match args.command {
         cli::Command::Run(r) => run::run(&r),
         cli::Command::Sweep(a) => sweep::run(&a),
+        cli::Command::Study(a) => study::run(&a),
+        cli::Command::Report(a) => {
+            towline_app::report::write_report(&a.dir).map(|p| println!("report in {}", p.display())).map_err(outputs::failure)
+        }
         cli::Command::Geometry(g) => geometry::run(&g),
         cli::Command::Flow(f) => flow::run(&f),
         cli::Command::Foam(f) => foam::run(&f),

@@ -68,6 +68,10 @@ pub struct GeneralizedAlpha {
     step: Vec<Vec3>,
     saved: CableState,
     saved_acc: Vec<Vec3>,
+    /// Whether `ws` holds an evaluation at the state the last step ended on: at α_f = 0
+    /// (ρ∞ = 0) Newton's last evaluation is at x_{n+1} but for its final update (below the
+    /// tolerance).
+    at_end: bool,
 }
 
 /// Halvings of Newton steps allowed per attempt (the line search).
@@ -112,6 +116,7 @@ impl GeneralizedAlpha {
             rhs: z.clone(),
             step: z.clone(),
             saved: CableState::zeros(n, 0.0),
+            at_end: false,
             saved_acc: z,
         }
     }
@@ -121,6 +126,7 @@ impl GeneralizedAlpha {
     fn attempt(&mut self, system: &CableSystem, state: &mut CableState, h: f64) -> Result<Attempt, Failed> {
         let p = self.parameters;
         let co = Coefficients::new(p.rho_infinity);
+        self.at_end = false;
         let acc = self.acc.as_mut().expect("initialised before attempt");
         let t0 = state.time;
         let t1 = t0 + h;
@@ -244,6 +250,7 @@ impl GeneralizedAlpha {
             state.velocities.copy_from_slice(v1);
             state.time = t1;
             let error = (co.beta - 1.0 / 6.0).abs() * h * h * error;
+            self.at_end = co.af == 0.0;
             return Ok(Attempt { info: StepInfo { dt: h, iterations: solves, residual, next: h, ..Default::default() }, error });
         }
     }
@@ -350,5 +357,10 @@ impl Integrator for GeneralizedAlpha {
 
     fn reset(&mut self) {
         self.acc = None;
+        self.at_end = false;
+    }
+
+    fn evaluated(&self) -> Option<&Workspace> {
+        self.at_end.then_some(&self.ws)
     }
 }

@@ -22,7 +22,7 @@ pub use rk4::Rk4;
 
 use crate::cable::CableState;
 use crate::error::TowlineError;
-use crate::system::CableSystem;
+use crate::system::{CableSystem, Workspace};
 
 /// What one step did.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -49,6 +49,13 @@ pub trait Integrator {
 
     /// Forgets any history (call after changing the state from outside).
     fn reset(&mut self) {}
+
+    /// A workspace evaluated (forces, drag, fluid, contact, masses; no Jacobians) at the state
+    /// the last step ended on, if the integrator has one at no cost; `None` otherwise. Lets an
+    /// observer of every step (the energy budget) skip evaluating the forces again.
+    fn evaluated(&self) -> Option<&Workspace> {
+        None
+    }
 
     /// Advances `state` by at most `h` seconds under the error control `control`, returning
     /// what was taken (`dt`) and the step proposed next (`next`). Integrators without an error

@@ -1,5 +1,8 @@
 //! Classical explicit RK4 on `ẋ = v, M(x) v̇ = F(x, v, t)` (the paper's scheme, §2.3).
-//! The prescribed nodes take their exact motion at every stage time.
+//! The prescribed nodes take their exact motion at every stage time. The last evaluation of a
+//! step is at the state it ends on ("first same as last"): it serves as the next step's first
+//! stage and as [`Integrator::evaluated`], so an observer of every step (the energy budget)
+//! costs no extra evaluation, and a step still costs four.
 
 use super::{Integrator, StepInfo};
 use crate::cable::CableState;
@@ -15,6 +18,11 @@ pub struct Rk4 {
     vs: Vec<Vec3>,
     kx: [Vec<Vec3>; 4],
     kv: [Vec<Vec3>; 4],
+    /// The evaluation at the end of the last step: its workspace, accelerations and state.
+    end: Workspace,
+    end_acc: Vec<Vec3>,
+    end_marks: [Vec3; 4],
+    end_time: Option<f64>,
 }
 
 impl Rk4 {
@@ -28,8 +36,19 @@ impl Rk4 {
             vs: z.clone(),
             kx: [z.clone(), z.clone(), z.clone(), z.clone()],
             kv: [z.clone(), z.clone(), z.clone(), z],
+            end: system.workspace(),
+            end_acc: vec![Vec3::zeros(); n],
+            end_marks: [Vec3::zeros(); 4],
+            end_time: None,
         }
     }
+}
+
+/// Positions and velocities of the first free and the last node: what identifies the state a
+/// step ended on, cheaply.
+fn marks(state: &CableState) -> [Vec3; 4] {
+    let last = state.nodes() - 1;
+    [state.positions[1], state.positions[last], state.velocities[1], state.velocities[last]]
 }
 
 impl Integrator for Rk4 {
@@ -52,7 +71,14 @@ impl Integrator for Rk4 {
             let ts = t0 + c;
             system.apply_boundary(ts, &mut self.xs, &mut self.vs);
             let kv = &mut self.kv[stage];
-            system.accelerations(ts, &self.xs, &self.vs, &mut self.ws, kv);
+            // The state is the one the last step ended on unless changed from outside (then
+            // `reset` is due; the time and the end nodes are checked as well).
+            let reuse = stage == 0 && self.end_time == Some(t0) && self.end_marks == marks(state);
+            if reuse {
+                kv.copy_from_slice(&self.end_acc);
+            } else {
+                system.accelerations(ts, &self.xs, &self.vs, &mut self.ws, kv);
+            }
             self.kx[stage].copy_from_slice(&self.vs);
         }
         let w = dt / 6.0;
@@ -62,6 +88,17 @@ impl Integrator for Rk4 {
         }
         state.time = t0 + dt;
         system.apply_boundary(state.time, &mut state.positions, &mut state.velocities);
+        system.accelerations(state.time, &state.positions, &state.velocities, &mut self.end, &mut self.end_acc);
+        self.end_marks = marks(state);
+        self.end_time = Some(state.time);
         Ok(StepInfo { dt, ..Default::default() })
+    }
+
+    fn reset(&mut self) {
+        self.end_time = None;
+    }
+
+    fn evaluated(&self) -> Option<&Workspace> {
+        self.end_time.map(|_| &self.end)
     }
 }

@@ -12,7 +12,8 @@ pub struct SteadyParameters {
     /// Converged when the largest nodal force imbalance is below `tolerance` times the largest
     /// segment force (or 1 N if that is smaller). Default 1e-9.
     pub tolerance: f64,
-    /// Iteration limit. Default 400.
+    /// Iteration limit. Default 400; a solve stops earlier when its residual has not halved in
+    /// 100 iterations (stalled).
     pub max_iterations: usize,
     /// Largest imbalance, as a fraction of the largest segment force, accepted from a solve
     /// that stalls (see [`SteadyReport::converged`]). Default 1e-3.
@@ -160,7 +161,21 @@ pub fn solve_steady(system: &CableSystem, state: &mut CableState, params: Steady
     let mut sigma = 0.0;
 
     let (mut norm, mut max) = residual(system, t, state, &mut acc, &mut ws, true, &mut r);
+    // A solve that has not halved its residual in STALL iterations has stalled: the caller's
+    // other strategies (seeds, continuation, relaxation) are cheaper than going on (a Newton
+    // iterate wandering off the gridded field costs direct evaluations of the flow). The
+    // elastic catenary from its inextensible seed takes 40–80 iterations to halve it.
+    const STALL: usize = 100;
+    let mut checkpoint = norm;
+    let mut iterations = params.max_iterations;
     for iteration in 1..=params.max_iterations {
+        if iteration % STALL == 0 {
+            if norm > 0.5 * checkpoint {
+                iterations = iteration;
+                break;
+            }
+            checkpoint = norm;
+        }
         let force_scale = ws.segments.iter().map(|s| s.force.abs()).fold(1.0, f64::max);
         if max < params.tolerance * force_scale {
             return Ok(SteadyReport { iterations: iteration - 1, residual: max, converged: true });
@@ -220,7 +235,7 @@ pub fn solve_steady(system: &CableSystem, state: &mut CableState, params: Steady
     }
     let force_scale = ws.segments.iter().map(|s| s.force.abs()).fold(1.0, f64::max);
     if max.is_finite() && max <= params.acceptable * force_scale {
-        return Ok(SteadyReport { iterations: params.max_iterations, residual: max, converged: false });
+        return Ok(SteadyReport { iterations, residual: max, converged: false });
     }
-    Err(TowlineError::StaticNotConverged { iterations: params.max_iterations, residual: max })
+    Err(TowlineError::StaticNotConverged { iterations, residual: max })
 }

@@ -8,6 +8,7 @@ mod marker;
 mod output_file;
 mod plot;
 mod results_dir;
+mod study_plot;
 mod summary;
 mod tables;
 pub mod temporary;
@@ -18,8 +19,9 @@ pub use marker::{Marker, ResultState, MARKER};
 pub use output_file::{
     towline_flow_sample, towline_stl, towline_vtk_xml, write_atomic, OutputFile, Signature, FLOW_SAMPLE_HEADER, VTK_XML_MARK,
 };
-pub use plot::{final_shape_svg, sweep_shapes_svg};
+pub use plot::{final_shape_svg, lines_svg, sweep_shapes_svg, Line};
 pub use results_dir::{mark_folder, Committed, ResultsDir};
+pub use study_plot::{regime_colour, region_map_svg, RegionPoint};
 pub use summary::{EnergySummary, RegimeEvidenceSummary, RunError, Summary};
 pub use tables::{write_final_shape, write_timeseries, TimeseriesRow};
 pub use vtk::write_pvd_series;

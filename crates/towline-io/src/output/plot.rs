@@ -148,3 +148,68 @@ pub fn sweep_shapes_svg(
     }
     Ok(svg)
 }
+
+/// A named line of (x, y) points.
+pub type Line = (String, Vec<(f64, f64)>);
+
+/// Panels of lines over a shared x axis, stacked, as SVG text: e.g. a run's time histories
+/// (tension, end position, energy terms). Each panel is a y-axis label and its lines.
+pub fn lines_svg(title: &str, x_label: &str, panels: &[(String, Vec<Line>)]) -> Result<String, String> {
+    let (mut x0, mut x1) = (f64::MAX, f64::MIN);
+    for (_, lines) in panels {
+        for (_, pts) in lines {
+            for p in pts.iter().filter(|p| p.0.is_finite() && p.1.is_finite()) {
+                x0 = x0.min(p.0);
+                x1 = x1.max(p.0);
+            }
+        }
+    }
+    if panels.is_empty() || x0 > x1 {
+        return Err("nothing to plot".into());
+    }
+    if x1 <= x0 {
+        x1 = x0 + 1.0;
+    }
+    let height = 60 + 300 * panels.len() as u32;
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, height)).into_drawing_area();
+        root.fill(&WHITE).map_err(|e| e.to_string())?;
+        let root = root.titled(title, ("sans-serif", 22)).map_err(|e| e.to_string())?;
+        let areas = root.split_evenly((panels.len(), 1));
+        for ((label, lines), area) in panels.iter().zip(areas.iter()) {
+            let (mut y0, mut y1) = (f64::MAX, f64::MIN);
+            for (_, pts) in lines {
+                for p in pts.iter().filter(|p| p.1.is_finite()) {
+                    y0 = y0.min(p.1);
+                    y1 = y1.max(p.1);
+                }
+            }
+            if y0 > y1 {
+                (y0, y1) = (0.0, 1.0);
+            }
+            let pad = 0.05 * (y1 - y0).max(1e-9 * y1.abs().max(1.0));
+            let mut chart = ChartBuilder::on(area)
+                .margin(12)
+                .x_label_area_size(36)
+                .y_label_area_size(70)
+                .build_cartesian_2d(x0..x1, y0 - pad..y1 + pad)
+                .map_err(|e| e.to_string())?;
+            chart.configure_mesh().x_desc(x_label).y_desc(label.as_str()).draw().map_err(|e| e.to_string())?;
+            for (k, (name, pts)) in lines.iter().enumerate() {
+                let colour = Palette99::pick(k).to_rgba();
+                chart
+                    .draw_series(LineSeries::new(
+                        pts.iter().copied().filter(|p| p.0.is_finite() && p.1.is_finite()),
+                        colour.stroke_width(2),
+                    ))
+                    .map_err(|e| e.to_string())?
+                    .label(name.clone())
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour.stroke_width(2)));
+            }
+            chart.configure_series_labels().background_style(WHITE.mix(0.8)).border_style(BLACK).draw().map_err(|e| e.to_string())?;
+        }
+        root.present().map_err(|e| e.to_string())?;
+    }
+    Ok(svg)
+}

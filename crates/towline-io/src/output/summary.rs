@@ -157,7 +157,10 @@ pub struct RegimeEvidenceSummary {
     pub contact_length_fraction: f64,
     /// Share of the second half's frames with any contact.
     pub contact_frames_fraction: f64,
-    /// Local boundary-layer thickness where the clearance is least, m.
+    /// Least clearance beyond the cable's first 10%, m (what the rules compare; summary's
+    /// `min_clearance` is over every node after the tow point).
+    pub min_clearance: f64,
+    /// Local boundary-layer thickness where that clearance is least, m.
     pub layer_thickness: f64,
     /// Share of the cable's length in the wake (|u_rel| < 0.95 U) at the end.
     pub wake_length_fraction: f64,

@@ -39,6 +39,20 @@ impl SuboffSurface {
         Self { hull: HullSurface, appendages }
     }
 
+    /// The bare hull (`appended` false) or AFF-8 at the default resolution, built once per
+    /// process and shared: building the appendage meshes and their search trees takes a
+    /// fifth of a second, which every scenario read and every case of a study would pay.
+    pub fn shared(appended: bool) -> std::sync::Arc<SuboffSurface> {
+        use std::sync::{Arc, OnceLock};
+        static AFF1: OnceLock<Arc<SuboffSurface>> = OnceLock::new();
+        static AFF8: OnceLock<Arc<SuboffSurface>> = OnceLock::new();
+        if appended {
+            AFF8.get_or_init(|| Arc::new(Self::aff8())).clone()
+        } else {
+            AFF1.get_or_init(|| Arc::new(Self::aff1())).clone()
+        }
+    }
+
     /// Hull, sail and fins at the default query resolution (160 stations, 40 levels a side,
     /// 24 points across each top).
     pub fn aff8() -> Self {
