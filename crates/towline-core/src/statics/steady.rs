@@ -13,7 +13,7 @@ pub struct SteadyParameters {
     /// segment force (or 1 N if that is smaller). Default 1e-9.
     pub tolerance: f64,
     /// Iteration limit. Default 400; a solve stops earlier when its residual has not halved in
-    /// 100 iterations (stalled).
+    /// 40 iterations after the first 40 (stalled).
     pub max_iterations: usize,
     /// Largest imbalance, as a fraction of the largest segment force, accepted from a solve
     /// that stalls (see [`SteadyReport::converged`]). Default 1e-3.
@@ -164,13 +164,14 @@ pub fn solve_steady(system: &CableSystem, state: &mut CableState, params: Steady
     // A solve that has not halved its residual in STALL iterations has stalled: the caller's
     // other strategies (seeds, continuation, relaxation) are cheaper than going on (a Newton
     // iterate wandering off the gridded field costs direct evaluations of the flow). The
-    // elastic catenary from its inextensible seed takes 40–80 iterations to halve it.
-    const STALL: usize = 100;
+    // first window is a grace period (the elastic catenary from its inextensible seed needs
+    // it); from then on, every window must halve the residual.
+    const STALL: usize = 40;
     let mut checkpoint = norm;
     let mut iterations = params.max_iterations;
     for iteration in 1..=params.max_iterations {
         if iteration % STALL == 0 {
-            if norm > 0.5 * checkpoint {
+            if iteration > STALL && norm > 0.5 * checkpoint {
                 iterations = iteration;
                 break;
             }
