@@ -51,11 +51,8 @@ const BALANCE: &str = r#"functions
 "#;
 
 #[test]
+#[cfg_attr(not(has_openfoam), ignore = "needs Debian's openfoam (apt-get install openfoam)")]
 fn disk_thrust_matches_the_design_and_makes_a_jet() {
-    if let Some(why) = common::openfoam_missing(&["blockMesh", "topoSet", "simpleFoam"]) {
-        println!("skipped: OpenFOAM is not available ({why}); `apt-get install openfoam`");
-        return;
-    }
     let dir = common::scratch("disk");
     let thrust = 150.0;
     let mut spec = CaseSpec { cells: 20_000, propeller: Some(Propeller::with_thrust(thrust)), ..CaseSpec::default() };

@@ -1,5 +1,5 @@
-//! End to end with the real OpenFOAM (skipped, with the reason printed, when it is not
-//! installed): a tiny AFF-8 case at 4 m/s, meshed and solved serially, then its forces and
+//! End to end with the real OpenFOAM (compiled as ignored where it is not installed,
+//! build/tools.rs): a tiny AFF-8 case at 4 m/s, meshed and solved serially, then its forces and
 //! probes checked for physical sense.
 
 mod common;
@@ -11,11 +11,8 @@ use towline_foam::{read_forces, read_probes, run_case, write_case, CaseSpec, Pro
 use towline_vehicle::vehicle::VehicleModel;
 
 #[test]
+#[cfg_attr(not(has_openfoam), ignore = "needs Debian's openfoam (apt-get install openfoam)")]
 fn tiny_aff8_case_runs_and_gives_plausible_forces_and_wake() {
-    if let Some(why) = common::openfoam_missing(&["blockMesh", "snappyHexMesh", "simpleFoam"]) {
-        println!("skipped: OpenFOAM is not available ({why}); `apt-get install openfoam`");
-        return;
-    }
     let dir = common::scratch("aff8");
     let mut spec = CaseSpec::straight(VehicleModel::SuboffAff8, 4.0);
     spec.name = "it-aff8".into();

@@ -11,8 +11,8 @@
 //!
 //! The probes are random points, points near every patch, in polyhedra, at mesh points and
 //! face centres. Where OpenFOAM finds no cell (beside warped boundary faces) there is nothing to
-//! compare. Skipped, with a message, when OpenFOAM is not installed; a failure instead with
-//! TOWLINE_REQUIRE_OPENFOAM=1.
+//! compare. Needs Debian's `openfoam`: without it the tests are compiled as ignored
+//! (build/tools.rs), and with TOWLINE_REQUIRE_OPENFOAM=1 (CI) a missing one stops the build.
 
 mod common;
 use common::*;
@@ -25,15 +25,6 @@ use towline_import::mesh::NO_CELL;
 use towline_import::{CellScheme, ImportOptions, ImportedField, TimeSelection};
 
 const HEAD: &str = "FoamFile { version 2.0; format ascii; class dictionary; object dict; }\n";
-
-fn openfoam(test: &str) -> bool {
-    if have_openfoam(test) {
-        return true;
-    }
-    let required = std::env::var("TOWLINE_REQUIRE_OPENFOAM").is_ok_and(|v| v == "1");
-    assert!(!required, "TOWLINE_REQUIRE_OPENFOAM=1 but OpenFOAM is not installed");
-    false
-}
 
 fn write(case: &Path, name: &str, text: &str) {
     let p = case.join(name);
@@ -170,10 +161,8 @@ fn latest_time(case: &Path) -> String {
 }
 
 #[test]
+#[cfg_attr(not(has_openfoam), ignore = "needs Debian's openfoam (apt-get install openfoam)")]
 fn cell_point_samples_match_openfoam_probes_on_a_refined_block_serial_and_decomposed() {
-    if !openfoam("cell_point_samples_match_openfoam_probes_on_a_refined_block_serial_and_decomposed") {
-        return;
-    }
     let dir = TempDir::new("cellpoint-block");
     let case = dir.path();
     write_system(case, "binary", 40);
@@ -240,19 +229,18 @@ fn cell_point_samples_match_openfoam_probes_on_a_refined_block_serial_and_decomp
             let (worst, _) = compare("refined block, decomposed, against probes run in parallel", &merged, &points, &values, 1.0);
             assert!(worst < 1e-9, "{worst:e}");
         }
-        Ok(o) => eprintln!(
-            "parallel probes skipped: mpirun failed: {}",
+        // Debian's openfoam brings Open MPI: a failing mpirun is a failure, not a skip.
+        Ok(o) => panic!(
+            "the parallel probes: mpirun failed: {}",
             String::from_utf8_lossy(&o.stderr).lines().take(3).collect::<Vec<_>>().join(" / ")
         ),
-        Err(e) => eprintln!("parallel probes skipped: mpirun: {e}"),
+        Err(e) => panic!("the parallel probes: mpirun: {e}"),
     }
 }
 
 #[test]
+#[cfg_attr(not(has_openfoam), ignore = "needs Debian's openfoam (apt-get install openfoam)")]
 fn cell_point_samples_match_openfoam_probes_on_a_snappy_mesh_around_a_sphere() {
-    if !openfoam("cell_point_samples_match_openfoam_probes_on_a_snappy_mesh_around_a_sphere") {
-        return;
-    }
     let dir = TempDir::new("cellpoint-snappy");
     let case = dir.path();
     write_system(case, "ascii", 30);

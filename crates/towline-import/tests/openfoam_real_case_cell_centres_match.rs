@@ -1,4 +1,4 @@
-//! Against real OpenFOAM output (skipped, with a message, when OpenFOAM is not installed): a
+//! Against real OpenFOAM output (compiled as ignored where OpenFOAM is not installed): a
 //! warped, graded 10×4×4 blockMesh case, once plain and once with refineMesh polyhedra, in binary
 //! and ASCII. Checks that
 //! - the cell centres computed here equal OpenFOAM's `C` (postProcess -func writeCellCentres);
@@ -58,10 +58,8 @@ fn check_samples(what: &str, field: &ImportedField, c: &[Vec3], tol: f64) {
 }
 
 #[test]
+#[cfg_attr(not(has_openfoam), ignore = "needs Debian's openfoam (apt-get install openfoam)")]
 fn real_openfoam_cases_match_cell_centres_and_values() {
-    if !have_openfoam("real_openfoam_cases_match_cell_centres_and_values") {
-        return;
-    }
     for (binary, poly) in [(true, false), (false, true), (true, true)] {
         let dir = TempDir::new(&format!("real-{binary}-{poly}"));
         let case = dir.path();

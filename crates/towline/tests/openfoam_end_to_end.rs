@@ -7,8 +7,8 @@
 //! (cellPoint interpolation), the free stream far away, the velocity deficits behind the sail
 //! and the hull, and the same cable in the built-in flow model.
 //!
-//! Needs Debian's `openfoam` (`.ci/run` installs it). Without it the test prints why and passes,
-//! unless TOWLINE_REQUIRE_OPENFOAM=1 (set by CI) makes that a failure.
+//! Needs Debian's `openfoam` (`.ci/run` installs it). Without it the test is compiled as ignored
+//! (build/tools.rs); TOWLINE_REQUIRE_OPENFOAM=1 (set by CI) makes a missing one a build error.
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
@@ -19,16 +19,6 @@ use towline_import::{ImportOptions, ImportSource, ImportedField, TimeSelection};
 
 fn towline(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_towline")).env("WM_PROJECT_DIR", "/usr/share/openfoam").args(args).output().expect("towline runs")
-}
-
-fn openfoam_present() -> bool {
-    let found = Command::new("sh").args(["-c", "command -v blockMesh && command -v simpleFoam"]).output().is_ok_and(|o| o.status.success());
-    if !found {
-        let required = std::env::var("TOWLINE_REQUIRE_OPENFOAM").is_ok_and(|v| v == "1");
-        assert!(!required, "TOWLINE_REQUIRE_OPENFOAM=1 but OpenFOAM is not installed (apt-get install openfoam)");
-        eprintln!("skipped: OpenFOAM is not installed (apt-get install openfoam)");
-    }
-    found
 }
 
 /// `internalField nonuniform List<vector> N ( (x y z) … )` of an ASCII OpenFOAM field file.
@@ -53,10 +43,8 @@ fn summary(dir: &Path) -> serde_json::Value {
 }
 
 #[test]
+#[cfg_attr(not(has_openfoam), ignore = "needs Debian's openfoam (apt-get install openfoam)")]
 fn openfoam_case_is_generated_solved_imported_and_towed_in() {
-    if !openfoam_present() {
-        return;
-    }
     let root = std::env::temp_dir().join(format!("towline-foam-e2e-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&root);
     std::fs::create_dir_all(&root).unwrap();

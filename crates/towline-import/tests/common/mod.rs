@@ -643,19 +643,3 @@ pub fn foam(case: &Path, args: &[&str]) {
         .unwrap();
     assert!(out.status.success(), "{args:?} failed:\n{}\n{}", String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
 }
-
-/// Whether OpenFOAM's utilities are installed; prints why a test skips otherwise.
-pub fn have_openfoam(test: &str) -> bool {
-    let ok = std::process::Command::new("sh")
-        .arg("-c")
-        .arg("command -v blockMesh && command -v postProcess")
-        .output()
-        .map(|o| o.status.success())
-        .unwrap_or(false);
-    if !ok {
-        let required = std::env::var("TOWLINE_REQUIRE_OPENFOAM").is_ok_and(|v| v == "1");
-        assert!(!required, "{test}: TOWLINE_REQUIRE_OPENFOAM=1 but OpenFOAM is not installed");
-        eprintln!("{test}: skipped: OpenFOAM is not installed (apt-get install openfoam provides blockMesh and postProcess)");
-    }
-    ok
-}
