@@ -56,10 +56,7 @@ pub struct StudySpec {
     pub vary: Vec<(String, Vec<String>)>,
 }
 
-/// The paper's twelve tow points (Table 2).
-pub fn paper_points() -> Vec<String> {
-    (1..=12).map(|k| format!("paper-{k}")).collect()
-}
+pub use crate::sweep::paper_points;
 
 /// The paper's conditions (§4.2–4.4): straight with and without the propeller, angle of attack
 /// 3°, 5°, 8°, steady turns from rudder 2°, 5°, 8°, 12°, and straight at 8° drift.
@@ -270,11 +267,7 @@ pub fn plan(spec: &StudySpec, extra: &[String], vary: &[(String, Vec<String>)]) 
                     set.push(format!("vehicle.tow_point={point}"));
                     set.extend(combo.iter().cloned());
                     let scenario = load_scenario(spec.scenario.as_deref(), &set)?;
-                    let label = if point.chars().all(|c| c.is_ascii_alphanumeric() || c == '-') {
-                        point.clone()
-                    } else {
-                        format!("point-{}", k + 1)
-                    };
+                    let label = crate::sweep::folder_name(point, k);
                     let mut id = format!("{}-{}-{}", slug(&cable.name), slug(&condition.name), label);
                     for c in combo {
                         id.push('-');
@@ -297,7 +290,7 @@ pub fn plan(spec: &StudySpec, extra: &[String], vary: &[(String, Vec<String>)]) 
 }
 
 /// The row of study.csv / study.json for one run.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct StudyRow {
     /// The run's folder under `runs/`.
     pub id: String,
@@ -338,7 +331,7 @@ pub struct StudyRow {
     /// Why the run stopped early, if it did.
     pub error: Option<String>,
     /// The final shape, body frame, m (for the plots; not in study.csv).
-    #[serde(skip)]
+    #[serde(skip, default)]
     pub shape_body: Vec<[f64; 3]>,
 }
 
@@ -421,7 +414,7 @@ pub struct Done {
 struct Record {
     set: Vec<String>,
     scenario: Option<String>,
-    row: serde_json::Value,
+    row: StudyRow,
 }
 
 /// A finished run of an earlier study: its overrides, base scenario, row and folder.
@@ -455,26 +448,20 @@ fn finished_in(dir: &Path) -> Earlier {
     for e in entries.flatten() {
         let id = e.file_name().to_string_lossy().into_owned();
         let Ok(text) = std::fs::read_to_string(e.path().join("study-run.json")) else { continue };
-        let Ok(rec) = serde_json::from_str::<Record>(&text) else { continue };
-        if let Some(row) = row_from_json(&rec.row, &e.path()) {
-            if row.error.is_none() {
-                out.insert(id, EarlierRun { set: rec.set, scenario: rec.scenario, row, folder: e.path() });
-            }
+        // A row that does not read back (a run whose case was never built has NaNs, written
+        // as null) did not finish.
+        let Ok(mut rec) = serde_json::from_str::<Record>(&text) else { continue };
+        if rec.row.error.is_none() {
+            rec.row.shape_body = shape_from(&e.path());
+            out.insert(id, EarlierRun { set: rec.set, scenario: rec.scenario, row: rec.row, folder: e.path() });
         }
     }
     out
 }
 
-fn row_from_json(v: &serde_json::Value, folder: &Path) -> Option<StudyRow> {
-    let s = |k: &str| v.get(k)?.as_str().map(String::from);
-    let f = |k: &str| v.get(k)?.as_f64();
-    let arr3 = |k: &str| -> Option<[f64; 3]> {
-        let a = v.get(k)?.as_array()?;
-        Some([a.first()?.as_f64()?, a.get(1)?.as_f64()?, a.get(2)?.as_f64()?])
-    };
-    // The final shape from the run's own final_shape.csv (xb, yb, zb).
-    let shape = std::fs::read_to_string(folder.join("final_shape.csv"))
-        .ok()
+/// The final shape (xb, yb, zb) from a run folder's final_shape.csv.
+fn shape_from(folder: &Path) -> Vec<[f64; 3]> {
+    std::fs::read_to_string(folder.join("final_shape.csv"))
         .map(|t| {
             t.lines()
                 .skip(1)
@@ -484,29 +471,7 @@ fn row_from_json(v: &serde_json::Value, folder: &Path) -> Option<StudyRow> {
                 })
                 .collect()
         })
-        .unwrap_or_default();
-    Some(StudyRow {
-        id: s("id")?,
-        tow_point: s("tow_point")?,
-        tow_point_body: arr3("tow_point_body")?,
-        condition: s("condition")?,
-        cable: s("cable")?,
-        cable_length: f("cable_length")?,
-        varied: v.get("varied")?.as_array()?.iter().filter_map(|x| x.as_str().map(String::from)).collect(),
-        regime: s("regime")?,
-        regime_reason: s("regime_reason")?,
-        cable_angle_deg: f("cable_angle_deg")?,
-        lateral_deviation_deg: f("lateral_deviation_deg")?,
-        min_clearance: f("min_clearance"),
-        attached_length: f("attached_length"),
-        tow_tension: f("tow_tension")?,
-        steady: v.get("steady")?.as_bool()?,
-        wake_drag_fraction: f("wake_drag_fraction")?,
-        energy_residual_fraction: f("energy_residual_fraction")?,
-        wall_time_s: f("wall_time_s")?,
-        error: s("error"),
-        shape_body: shape,
-    })
+        .unwrap_or_default()
 }
 
 /// Runs `runs` on `threads` threads (0: one per core), sharing `cache`; a run whose id is in
@@ -637,7 +602,7 @@ pub fn commit(spec: &StudySpec, done: &[Done], results: towline_io::output::Resu
                 copy_dir(from, &folder).map_err(|e| AppError::Failed(format!("cannot take over the earlier run {}: {e}", d.run.id)))?
             }
         }
-        let rec = Record { set: d.run.set.clone(), scenario: base.clone(), row: serde_json::to_value(&d.row).unwrap_or_default() };
+        let rec = Record { set: d.run.set.clone(), scenario: base.clone(), row: d.row.clone() };
         let json = serde_json::to_string_pretty(&rec).map_err(|e| AppError::Failed(e.to_string()))?;
         std::fs::write(folder.join("study-run.json"), json)
             .map_err(|e| AppError::Failed(format!("cannot write {}: {e}", folder.display())))?;
