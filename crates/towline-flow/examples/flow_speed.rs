@@ -1,5 +1,5 @@
-//! Benchmark of the built-in SUBOFF flow model (issue 4, item 5): the wall time to make one
-//! vehicle state's field ready, and the sampling rate afterwards, on one core.
+//! Benchmark of the built-in SUBOFF flow model: the wall time to make one vehicle state's field
+//! ready on rayon's threads, with where it goes, and the sampling rate afterwards on one core.
 //! Run with `bash bench/flow_speed.sh` (release build).
 
 use std::time::Instant;
@@ -23,6 +23,7 @@ fn bench((velocity, omega, rudder_deg, name): (Vec3, Vec3, f64, &str)) {
     let t = Instant::now();
     let model = SuboffFlow::new(velocity, omega, &options).expect("the model builds");
     let build = t.elapsed().as_secs_f64();
+    let b = model.build_timings();
     // Points along the paths cables take: over the hull top and in the near wake.
     let n: usize = 5_000_000;
     let points: Vec<Vec3> = (0..n)
@@ -38,6 +39,10 @@ fn bench((velocity, omega, rudder_deg, name): (Vec3, Vec3, f64, &str)) {
     }
     let rate = n as f64 / t.elapsed().as_secs_f64();
     println!("SUBOFF AFF-8 {name}, grid spacing {} m:", options.grid_spacing);
-    println!("  field ready in {build:.2} s (target: 10 s on one core)");
+    println!("  field ready in {build:.2} s (target: 3 s on this machine's cores)");
+    println!(
+        "    panel body {:.2} s (once per process), boundary layer {:.2} s, vortices and propeller {:.2} s, grid {:.2} s",
+        b.panel_body, b.boundary_layer, b.vortices_and_propeller, b.grid
+    );
     println!("  sampling {:.1} million points per second (target: 10) [checksum {checksum:.3e}]", rate / 1e6);
 }

@@ -6,7 +6,12 @@
 //! corner reads: about 30 ns, which is the "precompute, then interpolate" that docs/flow.md calls for for the cable's
 //! time loop.
 
+use rayon::prelude::*;
 use towline_core::Vec3;
+
+/// Nodes per batch of a parallel grid fill: large enough that a batch's setup (the treecode's
+/// stacks, the batch's own buffers) is negligible, small enough to balance two to sixteen threads.
+pub const FILL_BATCH: usize = 4096;
 
 /// One grid axis with O(1) cell lookup.
 #[derive(Debug, Clone, PartialEq)]
@@ -77,8 +82,9 @@ pub struct GridField {
 }
 
 impl GridField {
-    /// Fills the grid by evaluating `f` at every node (`f` receives all node points at once).
-    pub fn from_fn(x: Axis, y: Axis, z: Axis, f: impl FnOnce(&[Vec3], &mut [Vec3])) -> Self {
+    /// Fills the grid by evaluating `f` at every node; `f` receives the nodes in batches (of
+    /// [`FILL_BATCH`] points, a z–y slab of x lines), which rayon's threads fill in parallel.
+    pub fn from_fn(x: Axis, y: Axis, z: Axis, f: impl Fn(&[Vec3], &mut [Vec3]) + Sync) -> Self {
         let (nx, ny, nz) = (x.lines.len(), y.lines.len(), z.lines.len());
         let mut points = Vec::with_capacity(nx * ny * nz);
         for k in 0..nz {
@@ -89,8 +95,33 @@ impl GridField {
             }
         }
         let mut out = vec![Vec3::zeros(); points.len()];
-        f(&points, &mut out);
+        points.par_chunks(FILL_BATCH).zip(out.par_chunks_mut(FILL_BATCH)).for_each(|(p, o)| f(p, o));
         let values = out.iter().map(|v| [v.x as f32, v.y as f32, v.z as f32]).collect();
+        Self { x, y, z, values }
+    }
+
+    /// Fills the grid of a field mirror-symmetric about the plane y = 0, u(x, −y, z) =
+    /// M u(x, y, z) with M = diag(1, −1, 1): `f` is evaluated on the nodes with y ≥ 0 only and the
+    /// rest are their mirror images. The y axis must be symmetric about 0 (checked; otherwise the
+    /// whole grid is evaluated).
+    pub fn from_fn_mirrored_y(x: Axis, y: Axis, z: Axis, f: impl Fn(&[Vec3], &mut [Vec3]) + Sync) -> Self {
+        let ny = y.lines.len();
+        let symmetric = (0..ny).all(|j| (y.lines[j] + y.lines[ny - 1 - j]).abs() <= 1e-12 * (1.0 + y.lines[j].abs()));
+        if !symmetric {
+            return Self::from_fn(x, y, z, f);
+        }
+        let j0 = ny / 2;
+        let half = Axis::new(y.lines[j0..].to_vec());
+        let upper = Self::from_fn(x.clone(), half, z.clone(), f);
+        let (nx, nz, nh) = (x.lines.len(), z.lines.len(), ny - j0);
+        let mut values = Vec::with_capacity(nx * ny * nz);
+        for k in 0..nz {
+            for j in 0..ny {
+                let (jj, sign) = if j >= j0 { (j - j0, 1.0) } else { (ny - 1 - j - j0, -1.0) };
+                let row = nx * (jj + nh * k);
+                values.extend(upper.values[row..row + nx].iter().map(|v| [v[0], sign * v[1], v[2]]));
+            }
+        }
         Self { x, y, z, values }
     }
 
@@ -144,6 +175,17 @@ mod tests {
         for p in [Vec3::new(0.3, 0.1, 0.7), Vec3::new(-0.99, -0.49, 0.01), Vec3::new(1.9, 0.4, 0.99), Vec3::new(2.0, 0.5, 1.0)] {
             assert!((g.sample(&p) - f(&p)).norm() < 1e-5, "{p:?}");
         }
+        // A mirror-filled grid equals the whole one for a mirror-symmetric field.
+        let m = |p: &Vec3| Vec3::new(p.x * p.y * p.y + p.z, p.y * (1.0 + p.x), p.y * p.y - p.z);
+        let fill = |pts: &[Vec3], out: &mut [Vec3]| {
+            for (p, o) in pts.iter().zip(out.iter_mut()) {
+                *o = m(p);
+            }
+        };
+        let ys = Axis::new(vec![-2.0, -0.5, -0.1, 0.0, 0.1, 0.5, 2.0]);
+        let whole = GridField::from_fn(stretched(-1.0, 2.0, 11), ys.clone(), Axis::uniform(0.0, 1.0, 4), fill);
+        let half = GridField::from_fn_mirrored_y(stretched(-1.0, 2.0, 11), ys, Axis::uniform(0.0, 1.0, 4), fill);
+        assert_eq!(whole, half);
         // Every point of an axis maps to the cell containing it.
         let a = stretched(0.0, 1.0, 40);
         for k in 0..1000 {

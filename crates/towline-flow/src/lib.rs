@@ -8,6 +8,7 @@ pub mod body_frame;
 pub mod boundary_layer;
 pub mod crossflow_vortices;
 pub mod grid;
+pub mod isolated;
 pub mod lifting_line;
 pub mod panel;
 pub mod propeller;

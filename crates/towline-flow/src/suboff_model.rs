@@ -16,13 +16,16 @@
 //! cable's time loop; points outside the grid are evaluated directly.
 
 use crate::body_frame::BodyField;
-use crate::boundary_layer::{Aff1, BoundaryLayerSolution, VelocityProfile, Water};
+use crate::boundary_layer::{Aff1, BoundaryLayerSolution, Resistance, VelocityProfile, Water};
 use crate::crossflow_vortices::{CrossflowVortexOptions, CrossflowVortices};
 use crate::grid::{Axis, GridField};
 use crate::lifting_line::{cylinder_onset, ImageBody, LiftingLines, Planform};
 use crate::panel::{PanelBody, PanelSolution};
 use crate::propeller::{ActuatorDisk, Thrust, PROPELLER_STATION};
 use crate::wake::{AxisymmetricWake, PlaneWake};
+use rayon::prelude::*;
+use std::sync::{Arc, Mutex};
+use std::time::Instant;
 use towline_core::surface::Surface;
 use towline_core::Vec3;
 use towline_vehicle::geometry::hull_surface::HullSurface;
@@ -137,6 +140,26 @@ pub struct Forces {
     pub crossflow_force: Vec3,
 }
 
+/// Wall times of a model's build, s: where [`SuboffFlow::new`] spends its time.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FieldBuildTimings {
+    /// The panel body (influence matrix, LU, six unit solutions), 0 when the process had it.
+    pub panel_body: f64,
+    /// The hull's boundary layer and its velocity profiles.
+    pub boundary_layer: f64,
+    /// Lifting lines, vortex pair and propeller.
+    pub vortices_and_propeller: f64,
+    /// Filling the grid (vortex grid, potential by the treecode, corrections).
+    pub grid: f64,
+}
+
+impl FieldBuildTimings {
+    /// The total, s.
+    pub fn total(&self) -> f64 {
+        self.panel_body + self.boundary_layer + self.vortices_and_propeller + self.grid
+    }
+}
+
 /// The SUBOFF flow in one steady state.
 pub struct SuboffFlow {
     potential: PanelSolution,
@@ -157,6 +180,10 @@ pub struct SuboffFlow {
     lift: Option<LiftingLines>,
     vortex_pair: Option<CrossflowVortices>,
     onset_stern: Vec3,
+    timings: FieldBuildTimings,
+    /// Whether the state is mirror-symmetric about the centreplane y = 0 (no drift, roll, yaw
+    /// rate or rudder): then every part of the model is, and the grid is filled on y ≥ 0 only.
+    mirror_symmetric: bool,
 }
 
 /// Hull radius at body-frame x, m (0 off the hull).
@@ -216,6 +243,72 @@ fn panel_resolution() -> Resolution {
     Resolution { around: 24, axial: 48, sail_stations: 10, fin_stations: 8, side_levels: 5, top_points: 4 }
 }
 
+/// The panel body of AFF-8 (`appended`) or AFF-1, built once per process: it does not depend on
+/// the state, whose solution is a combination of its six unit solutions. The flag says whether
+/// this call built it.
+fn panel_body(appended: bool) -> Result<(Arc<PanelBody>, bool), SuboffFlowError> {
+    static BODIES: [Mutex<Option<Arc<PanelBody>>>; 2] = [Mutex::new(None), Mutex::new(None)];
+    // A poisoned lock only means another build panicked; the slot is still None or whole.
+    let mut slot = BODIES[usize::from(appended)].lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(body) = slot.as_ref() {
+        return Ok((Arc::clone(body), false));
+    }
+    let body = Arc::new(PanelBody::new(&suboff_mesh(appended, &panel_resolution()))?);
+    *slot = Some(Arc::clone(&body));
+    Ok((body, true))
+}
+
+/// The axisymmetric AFF-1 potential flow behind the boundary layer, solved once per process.
+fn aff1() -> Result<Arc<Aff1>, SuboffFlowError> {
+    static AFF1: Mutex<Option<Arc<Aff1>>> = Mutex::new(None);
+    let mut slot = AFF1.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(a) = slot.as_ref() {
+        return Ok(Arc::clone(a));
+    }
+    let a = Arc::new(Aff1::new(200)?);
+    *slot = Some(Arc::clone(&a));
+    Ok(a)
+}
+
+/// The hull's boundary layer at one speed: its resistance, the solution and the velocity profiles
+/// at 801 uniformly spaced stations from `profile_x0` in steps of `profile_dx` (m).
+#[derive(Debug, Clone)]
+struct HullLayer {
+    resistance: Resistance,
+    layer: BoundaryLayerSolution,
+    profiles: Vec<Option<VelocityProfile>>,
+    profile_x0: f64,
+    profile_dx: f64,
+}
+
+/// The hull's layer at `speed` in `water`, solved once per process for each (speed, water): the
+/// states of a study or a manoeuvre mostly share their speed.
+fn hull_layer(speed: f64, water: Water) -> Result<Arc<HullLayer>, SuboffFlowError> {
+    type Key = (u64, u64, u64);
+    static LAYERS: Mutex<Vec<(Key, Arc<HullLayer>)>> = Mutex::new(Vec::new());
+    let key = (speed.to_bits(), water.density.to_bits(), water.kinematic_viscosity.to_bits());
+    if let Some((_, l)) = LAYERS.lock().unwrap_or_else(|e| e.into_inner()).iter().find(|(k, _)| *k == key) {
+        return Ok(Arc::clone(l));
+    }
+    let (resistance, layer) = aff1()?.resistance(speed, water)?;
+    let x_to_s: Vec<(f64, f64)> = layer.stations().iter().map(|st| (st.x, st.s)).collect();
+    let (profile_x0, x1) = (x_to_s.first().map_or(0.0, |v| v.0), x_to_s.last().map_or(0.0, |v| v.0));
+    let n_profiles = 800;
+    let profile_dx = (x1 - profile_x0) / n_profiles as f64;
+    let profiles = (0..=n_profiles)
+        .into_par_iter()
+        .map(|k| arc_length(&x_to_s, profile_x0 + profile_dx * k as f64).and_then(|s| layer.profile_at(s).ok()))
+        .collect();
+    let built = Arc::new(HullLayer { resistance, layer, profiles, profile_x0, profile_dx });
+    let mut layers = LAYERS.lock().unwrap_or_else(|e| e.into_inner());
+    // A few speeds per process at most; a long-running host (the Python package) keeps the last 32.
+    if layers.len() >= 32 {
+        layers.remove(0);
+    }
+    layers.push((key, Arc::clone(&built)));
+    Ok(built)
+}
+
 /// Flat-plate turbulent friction of a wing of chord `c` and span `b` on both sides, and the
 /// momentum thickness of both sides at its trailing edge (1/7-power law: θ = 0.036 c Re^-1/5).
 fn wing_friction(speed: f64, nu: f64, density: f64, c: f64, b: f64) -> (f64, f64, f64) {
@@ -228,24 +321,39 @@ fn wing_friction(speed: f64, nu: f64, density: f64, c: f64, b: f64) -> (f64, f64
 
 impl SuboffFlow {
     /// Builds the model for a body moving at `velocity` (body frame, m/s) and turning at
-    /// `angular_velocity` (body frame, rad/s).
+    /// `angular_velocity` (body frame, rad/s), in parallel on threads of its own
+    /// ([`crate::isolated`]: safe to call from rayon jobs and under locks).
     pub fn new(velocity: Vec3, angular_velocity: Vec3, options: &SuboffFlowOptions) -> Result<Self, SuboffFlowError> {
+        crate::isolated::run_isolated(|| Self::build(velocity, angular_velocity, options))
+    }
+
+    fn build(velocity: Vec3, angular_velocity: Vec3, options: &SuboffFlowOptions) -> Result<Self, SuboffFlowError> {
         let speed = velocity.norm();
         if speed.is_nan() || speed <= 0.1 {
             return Err(SuboffFlowError::State(format!("the SUBOFF flow model needs a speed above 0.1 m/s, got {speed}")));
         }
-        let mesh = suboff_mesh(options.appended, &panel_resolution());
-        let body = PanelBody::new(&mesh)?;
+        let mut timings = FieldBuildTimings::default();
+        // The panel body (parallel inside) and the boundary layer (a sequential march) do not
+        // depend on each other: the layer runs beside the factorisation.
+        let (body, layer_part) = rayon::join(
+            || {
+                let t0 = Instant::now();
+                panel_body(options.appended).map(|(b, built)| (b, if built { t0.elapsed().as_secs_f64() } else { 0.0 }))
+            },
+            || {
+                let t0 = Instant::now();
+                // The vehicle's surface (for the inside test), built once per process, too.
+                let _ = SuboffSurface::shared(options.appended);
+                hull_layer(speed, options.water).map(|l| (l, t0.elapsed().as_secs_f64()))
+            },
+        );
+        let (body, body_time) = body?;
+        let (hull, layer_time) = layer_part?;
+        let HullLayer { resistance: res, layer, profiles, profile_x0, profile_dx } = HullLayer::clone(&hull);
+        timings.panel_body = body_time;
+        timings.boundary_layer = layer_time;
         let potential = body.solution(velocity, angular_velocity);
-        let aff1 = Aff1::new(200)?;
-        let (res, layer) = aff1.resistance(speed, options.water)?;
-        let x_to_s: Vec<(f64, f64)> = layer.stations().iter().map(|st| (st.x, st.s)).collect();
-        let (profile_x0, x1) = (x_to_s.first().map_or(0.0, |v| v.0), x_to_s.last().map_or(0.0, |v| v.0));
-        let n_profiles = 800;
-        let profile_dx = (x1 - profile_x0) / n_profiles as f64;
-        let profiles = (0..=n_profiles)
-            .map(|k| arc_length(&x_to_s, profile_x0 + profile_dx * k as f64).and_then(|s| layer.profile_at(s).ok()))
-            .collect();
+        let t0 = Instant::now();
         let stream = -velocity / speed;
         let water = options.water;
         let (mut friction, mut pressure) = (res.friction, res.pressure);
@@ -302,6 +410,8 @@ impl SuboffFlow {
             lift: None,
             vortex_pair: None,
             onset_stern: -velocity - angular_velocity.cross(&Vec3::new(-LENGTH, 0.0, 0.0)),
+            timings,
+            mirror_symmetric: velocity.y == 0.0 && angular_velocity.x == 0.0 && angular_velocity.z == 0.0 && options.rudder == 0.0,
         };
         // Circulation only where there is incidence: a cross-flow, a turn or a rudder angle.
         let onset = |p: &Vec3| -velocity - angular_velocity.cross(p);
@@ -344,15 +454,23 @@ impl SuboffFlow {
             model.forces.advance_speed = ua;
             model.propeller = Some(disk);
         }
+        model.timings.vortices_and_propeller = t0.elapsed().as_secs_f64();
+        let t0 = Instant::now();
         if options.grid_spacing > 0.0 && options.grid_spacing.is_finite() {
             model.grid = Some(model.precompute(options.grid_spacing));
         }
+        model.timings.grid = t0.elapsed().as_secs_f64();
         Ok(model)
     }
 
     /// Whether `p` lies in the precomputed grid.
     pub fn grid_contains(&self, p: &Vec3) -> bool {
         self.grid.as_ref().is_some_and(|g| g.contains(p))
+    }
+
+    /// Where the build spent its time.
+    pub fn build_timings(&self) -> FieldBuildTimings {
+        self.timings
     }
 
     /// Resistance and thrust.
@@ -464,11 +582,11 @@ impl SuboffFlow {
     }
 
     fn precompute(&self, h: f64) -> GridField {
-        let grid = |h: f64, f: &dyn Fn(&[Vec3], &mut [Vec3])| self.stretched_grid(h, f);
+        let grid = |h: f64, growth: f64, f: &(dyn Fn(&[Vec3], &mut [Vec3]) + Sync)| self.stretched_grid(h, growth, f);
         // The vortices' flow is smooth on the scale of their cores (3 cm): tabulated on a grid
         // twice as coarse, it costs an eighth of the filament sums.
         let vortices = (self.lift.is_some() || self.vortex_pair.is_some()).then(|| {
-            grid(2.0 * h, &|points, out| {
+            grid(2.0 * h, 1.15, &|points, out| {
                 for (p, o) in points.iter().zip(out.iter_mut()) {
                     *o = self.vortex_velocity(p);
                 }
@@ -479,7 +597,7 @@ impl SuboffFlow {
             Some(_) => self.vortex_velocity(p),
             None => Vec3::zeros(),
         };
-        grid(h, &|points, out| {
+        grid(h, 1.15, &|points, out| {
             // The potential part in one batch through the treecode, then the corrections.
             let outside: Vec<usize> = (0..points.len()).filter(|&k| !self.inside(&points[k])).collect();
             let pts: Vec<Vec3> = outside.iter().map(|&k| points[k]).collect();
@@ -498,7 +616,7 @@ impl SuboffFlow {
     }
 
     /// A grid of spacing `h` near the body, stretched beyond, filled by `f`.
-    fn stretched_grid(&self, h: f64, f: &dyn Fn(&[Vec3], &mut [Vec3])) -> GridField {
+    fn stretched_grid(&self, h: f64, growth: f64, f: &(dyn Fn(&[Vec3], &mut [Vec3]) + Sync)) -> GridField {
         // Stretched axes: spacing h within 0.35 m of the axis (to 0.55 m above it, over the
         // sail) along the hull and 1.5 m of wake, growing by 15% a cell beyond to the faces.
         let stretched = |lo: f64, hi: f64, fine_lo: f64, fine_hi: f64| {
@@ -510,14 +628,14 @@ impl SuboffFlow {
             }
             let (mut step, mut x) = (h, fine_hi);
             while x < hi {
-                step *= 1.15;
+                step *= growth;
                 x = (x + step).min(hi);
                 lines.push(x);
             }
             let (mut step, mut x) = (h, fine_lo);
             let mut before = Vec::new();
             while x > lo {
-                step *= 1.15;
+                step *= growth;
                 x = (x - step).max(lo);
                 before.push(x);
             }
@@ -527,9 +645,21 @@ impl SuboffFlow {
         };
         // The box holds a 6 m cable streaming at up to 45° from any tow point.
         let x = stretched(-LENGTH - 7.0, 0.6, -LENGTH - 1.5, 0.1);
-        let y = stretched(-3.0, 3.0, -0.35, 0.35);
+        // Symmetric about y = 0 (a line on the centreplane), so that a mirror-symmetric state
+        // fills half of it.
+        let y = {
+            let half = stretched(-3.0, 3.0, 0.0, 0.35).lines.into_iter().filter(|&y| y >= 0.0);
+            let mut lines: Vec<f64> = half.clone().filter(|&y| y > 0.0).map(|y| -y).collect();
+            lines.reverse();
+            lines.extend(half);
+            Axis::new(lines)
+        };
         let z = stretched(-3.0, 5.0, -0.35, 0.55);
-        GridField::from_fn(x, y, z, f)
+        if self.mirror_symmetric {
+            GridField::from_fn_mirrored_y(x, y, z, f)
+        } else {
+            GridField::from_fn(x, y, z, f)
+        }
     }
 }
 

@@ -10,6 +10,7 @@
 //! - [`influence`]: the velocity of one unit-density triangle (exact, quadrature, point source).
 //! - [`solver`]: [`PanelBody`] (assembly, LU, the six unit solutions) and [`PanelSolution`]
 //!   (velocities, surface velocity and Cp for one motion).
+//! - [`dense`]: the dense LU solve (single precision refined in double).
 //! - [`tree`]: the Barnes–Hut treecode for many field points and the nearest-panel search.
 //! - [`surface`]: local quadratic patches of the surface, for the surface velocity.
 //! - [`meshes`]: panel meshes of the sphere, spheroids and the SUBOFF AFF-1 hull.
@@ -18,6 +19,7 @@
 //! Frames and units: body frame of docs/theory.md (x forward, y port, z up, origin at the nose), SI.
 //! Velocities returned are relative to the body, in the body frame.
 
+pub mod dense;
 pub mod error;
 pub mod exact;
 pub mod influence;

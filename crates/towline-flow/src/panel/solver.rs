@@ -29,8 +29,9 @@
 //!
 //! (the right-hand side is linear over a flat panel, so its mean is its centroid value).
 //!
-//! The dense matrix A is assembled once, LU-factorised once (faer, partial pivoting,
-//! sequential), and solved for the six unit motions: translations V = e_x, e_y, e_z (right-hand
+//! The dense matrix A is assembled once (columns in parallel), LU-factorised once (faer, partial
+//! pivoting, on rayon's threads; in single precision refined in double, [`super::dense`]), and
+//! solved for the six unit motions: translations V = e_x, e_y, e_z (right-hand
 //! side n_i·e_k) and rotations Ω = e_x, e_y, e_z (right-hand side n_i·(e_k × c_i)). The problem
 //! is linear, so any steady state is their combination σ(V, Ω) = Σ_k V_k σ^(k) + Σ_k Ω_k σ^(3+k)
 //! ([`PanelBody::solution`]). The matrix takes 8N² bytes (N = 2000: 32 MB) and the LU 2N³/3
@@ -45,13 +46,13 @@
 //! therefore refers the pressure to the LOCAL onset speed, Cp = 1 − |u|²/|u∞(r)|², which is the
 //! usual 1 − |u|²/U∞² in pure translation; [`PanelSolution::pressure`] gives p − p∞ itself.
 
+use super::dense::solve_dense;
 use super::error::PanelError;
 use super::influence::{InfluenceZones, SourceTriangle};
 use super::surface::{PatchFit, Quadratic, SurfacePatch, VertexNeighbours};
 use super::tree::{Moments, PanelTree};
-use faer::dyn_stack::{MemBuffer, MemStack};
-use faer::linalg::lu::partial_pivoting::{factor, solve};
-use faer::{Mat, Par};
+use faer::Mat;
+use rayon::prelude::*;
 use std::sync::Arc;
 use std::time::Instant;
 use towline_core::Vec3;
@@ -101,9 +102,9 @@ impl Default for PanelOptions {
 pub struct BuildTimings {
     /// Assembling the influence matrix.
     pub assemble: f64,
-    /// LU factorisation.
+    /// LU factorisation with the refined solves for the six right-hand sides ([`super::dense`]).
     pub factorise: f64,
-    /// Forward and back substitution for the six right-hand sides.
+    /// Checking the six solutions.
     pub solve: f64,
     /// Vertex potentials, surface patches and surface velocities of the six unit solutions.
     pub surface: f64,
@@ -170,11 +171,12 @@ impl PanelBody {
         let zones = options.zones;
 
         let t0 = Instant::now();
-        let mut a = Mat::<f64>::zeros(n, n);
+        // Columns are independent: assembled in parallel into one column-major buffer.
+        let mut storage = vec![0.0f64; n * n];
         let flux2 = options.flux_within * options.flux_within;
-        for (j, pj) in panels.iter().enumerate() {
+        storage.par_chunks_mut(n).enumerate().for_each(|(j, col)| {
+            let pj = &panels[j];
             let rule = pj.quadrature_points(options.flux_levels);
-            let col = a.col_as_slice_mut(j);
             for (i, pi) in panels.iter().enumerate() {
                 let d = pi.diameter.max(pj.diameter);
                 col[i] = if i == j {
@@ -185,7 +187,7 @@ impl PanelBody {
                     pi.normal.dot(&pj.velocity(pi.centroid, &zones))
                 };
             }
-        }
+        });
         let mut b = Mat::<f64>::zeros(n, 6);
         for (i, p) in panels.iter().enumerate() {
             for k in 0..6 {
@@ -193,23 +195,9 @@ impl PanelBody {
             }
         }
         let t1 = Instant::now();
-
-        let par = Par::Seq;
-        let mut perm = vec![0usize; n];
-        let mut perm_inv = vec![0usize; n];
-        let mut buf = MemBuffer::new(factor::lu_in_place_scratch::<usize, f64>(n, n, par, Default::default()));
-        let (_, p) = factor::lu_in_place(a.as_mut(), &mut perm, &mut perm_inv, par, MemStack::new(&mut buf), Default::default());
-        // The diagonal of A is 1/2; a tiny pivot means coincident or overlapping panels.
-        if let Some(pivot) = (0..n).find(|&i| {
-            let d = a[(i, i)];
-            !d.is_finite() || d.abs() < 1e-10
-        }) {
-            return Err(PanelError::Singular { pivot });
-        }
+        let (b, _) = solve_dense(&storage, n, &b)?;
+        drop(storage);
         let t2 = Instant::now();
-        let mut sbuf = MemBuffer::new(solve::solve_in_place_scratch::<usize, f64>(n, 6, par));
-        solve::solve_in_place(a.as_ref(), a.as_ref(), p, b.as_mut(), par, MemStack::new(&mut sbuf));
-        drop(a);
         let strengths: Vec<[f64; 6]> = (0..n).map(|i| std::array::from_fn(|k| b[(i, k)])).collect();
         if let Some(pivot) = strengths.iter().position(|s| s.iter().any(|x| !x.is_finite())) {
             return Err(PanelError::Singular { pivot });
@@ -219,7 +207,7 @@ impl PanelBody {
         // Perturbation potential of the unit solutions at the vertices (direct summation).
         let vertex_potential: Vec<[f64; 6]> = mesh
             .vertices
-            .iter()
+            .par_iter()
             .map(|&v| {
                 let mut phi = [0.0; 6];
                 for (pj, s) in panels.iter().zip(&strengths) {
