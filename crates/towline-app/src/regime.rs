@@ -142,11 +142,14 @@ pub(crate) fn evidence(
     let radius = 0.5 * case.cable.properties.diameter;
     let length = case.cable.properties.length;
     let gap = |p: &Vec3| surface.query(p).distance - radius;
+    // Whether a node touches: only the surface within the contact gap matters, a bounded query
+    // that the surface's box tree answers at its root for the nodes far from it.
+    let touches = |p: &Vec3| surface.query_within(p, radius + CONTACT_GAP).is_some_and(|q| q.distance - radius <= CONTACT_GAP);
     let first = ((LEAVING * case.cable.segments as f64).ceil() as usize).max(1);
     // Contact over the second half of the run.
     let (t0, t1) = (frames.first().map_or(0.0, |f| f.time), state.time);
     let late: Vec<_> = frames.iter().filter(|f| f.time >= t0 + 0.5 * (t1 - t0)).collect();
-    let touching = late.iter().filter(|f| f.body_positions.iter().skip(first).any(|p| gap(p) <= CONTACT_GAP)).count();
+    let touching = late.iter().filter(|f| f.body_positions.iter().skip(first).any(touches)).count();
     let contact_frames = if late.is_empty() { 0.0 } else { touching as f64 / late.len() as f64 };
     // The end state: contact length, least clearance and where.
     let pose = system.motion.pose(state.time);

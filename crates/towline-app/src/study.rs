@@ -485,7 +485,7 @@ pub fn run_study(
     base: Option<&Path>,
     earlier: &Earlier,
     each: &(dyn Fn(&Done, usize) + Sync),
-) -> Result<Vec<Done>> {
+) -> Result<StudyDone> {
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
@@ -500,12 +500,15 @@ pub fn run_study(
         .filter(|r| !earlier.get(&r.id).is_some_and(|e| e.set == r.set && e.scenario == base))
         .filter(|r| seen.insert((r.condition.clone(), r.varied.clone())))
         .collect();
+    let fields_started = std::time::Instant::now();
     pool.install(|| {
         firsts.par_iter().with_max_len(1).for_each(|r| {
             // A failure here shows again, in its row, when the run itself builds its case.
             let _ = Case::build(&r.scenario, cache);
         })
     });
+    let fields_s = fields_started.elapsed().as_secs_f64();
+    let runs_started = std::time::Instant::now();
     let count = Mutex::new(0usize);
     let done: Vec<Done> = pool.install(|| {
         runs.into_par_iter()
@@ -532,7 +535,17 @@ pub fn run_study(
             })
             .collect()
     });
-    Ok(done)
+    Ok(StudyDone { runs: done, fields_s, runs_s: runs_started.elapsed().as_secs_f64() })
+}
+
+/// The runs of a study, done, and where its wall time went.
+pub struct StudyDone {
+    /// Every run, in plan order.
+    pub runs: Vec<Done>,
+    /// Wall time building the flow fields (one per condition, before the runs), s.
+    pub fields_s: f64,
+    /// Wall time of the runs themselves, s.
+    pub runs_s: f64,
 }
 
 /// `study.csv`: one row per run.

@@ -82,7 +82,7 @@ fn runs_share_one_field_a_failure_stays_in_its_row_and_a_second_study_runs_only_
         .push(Variant { name: "rk4-too-coarse".into(), set: vec!["simulation.integrator=rk4".into(), "simulation.time_step=0.01".into()] });
     let runs = plan(&s, &[], &[]).unwrap();
     assert_eq!(runs.len(), 8);
-    let done = run_study(runs, &cache, 2, None, &finished_runs(&out), &|_, _| {}).unwrap();
+    let done = run_study(runs, &cache, 2, None, &finished_runs(&out), &|_, _| {}).unwrap().runs;
     assert_eq!(cache.builds(), 1, "one vehicle state, one field");
     let failed: Vec<&str> = done.iter().filter(|d| d.row.error.is_some()).map(|d| d.run.id.as_str()).collect();
     assert!(!failed.is_empty() && failed.iter().all(|id| id.contains("rk4-too-coarse")), "{failed:?}");
@@ -101,7 +101,7 @@ fn runs_share_one_field_a_failure_stays_in_its_row_and_a_second_study_runs_only_
     let runs = plan(&s, &[], &[]).unwrap();
     let earlier = finished_runs(&out);
     assert_eq!(earlier.len(), 4, "the four straight runs finished");
-    let done = run_study(runs, &cache, 2, None, &earlier, &|_, _| {}).unwrap();
+    let done = run_study(runs, &cache, 2, None, &earlier, &|_, _| {}).unwrap().runs;
     let ran: Vec<&str> = done.iter().filter(|d| matches!(d.source, Source::Ran(_))).map(|d| d.run.id.as_str()).collect();
     assert_eq!(ran.len(), 2, "{ran:?}");
     assert!(ran.iter().all(|id| id.ends_with("paper-12")));

@@ -7,7 +7,7 @@ use crate::outputs::{failure, flow_cache, say_notes};
 use crate::progress::Progress;
 use crate::Failure;
 use std::time::Instant;
-use towline_app::study::{commit, finished_runs, paper_study, plan, read_study, run_study, Source, STUDY_ENTRIES};
+use towline_app::study::{commit, finished_runs, paper_study, plan, read_study, run_study, Source, StudyDone, STUDY_ENTRIES};
 use towline_app::AppError;
 use towline_io::output::ResultsDir;
 
@@ -46,7 +46,8 @@ pub fn run(args: &StudyArgs) -> Result<(), Failure> {
     let total = runs.len();
     let bar = Progress::count(total as u64, "runs", args.quiet);
     let threads = args.jobs.unwrap_or(0);
-    let done = run_study(runs, &cache, threads, spec.scenario.as_deref(), &earlier, &|_, _| bar.advance(1)).map_err(failure)?;
+    let StudyDone { runs: done, fields_s, runs_s } =
+        run_study(runs, &cache, threads, spec.scenario.as_deref(), &earlier, &|_, _| bar.advance(1)).map_err(failure)?;
     bar.finish();
     let ran = planned.elapsed().as_secs_f64();
     let writing = Instant::now();
@@ -58,11 +59,12 @@ pub fn run(args: &StudyArgs) -> Result<(), Failure> {
     let run_time: f64 = done.iter().filter(|d| matches!(d.source, Source::Ran(_))).map(|d| d.row.wall_time_s).sum();
     if !args.quiet {
         eprintln!(
-            "towline study: {total} runs ({taken} taken over from the earlier study); {} flow fields built, {} loaded; {:.1} s planning, {:.1} s running ({run_time:.1} s of it in the runs' own computing, the rest flow fields, vehicle surfaces and waiting), {wrote:.1} s writing",
+            "towline study: {total} runs ({taken} taken over from the earlier study); {} flow fields built, {} loaded; {:.1} s planning, {:.1} s running: {fields_s:.1} s the flow fields, {runs_s:.1} s the runs ({run_time:.1} s of computing on {} threads); {wrote:.1} s writing",
             cache.builds(),
             cache.loads(),
             planned.duration_since(started).as_secs_f64(),
             ran,
+            if threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { threads },
         );
     }
     println!(
