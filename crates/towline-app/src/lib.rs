@@ -39,6 +39,7 @@ pub mod outcome;
 pub mod regime;
 pub mod report;
 pub mod run;
+pub mod run_plots;
 pub mod scenario;
 pub mod state;
 pub mod study;

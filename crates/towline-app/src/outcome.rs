@@ -1,5 +1,6 @@
 //! A run's outcome in memory, and writing it as result files (docs/outputs.md): summary.json,
-//! final_shape.csv, timeseries.csv, cable.pvd with its frames, final_shape.svg.
+//! final_shape.csv, timeseries.csv, cable.pvd with its frames, final_shape.svg, timeseries.svg,
+//! tension_range.svg.
 
 use crate::error::{AppError, Result};
 use std::path::Path;
@@ -8,7 +9,8 @@ use towline_io::output::{self, Committed, Frame, ResultState, ResultsDir, Summar
 use towline_io::Scenario;
 
 /// The top-level entries a run writes into its results folder.
-pub const RUN_ENTRIES: &[&str] = &["summary.json", "final_shape.csv", "timeseries.csv", "final_shape.svg", "cable.pvd", "cable"];
+pub const RUN_ENTRIES: &[&str] =
+    &["summary.json", "final_shape.csv", "timeseries.csv", "final_shape.svg", "timeseries.svg", "tension_range.svg", "cable.pvd", "cable"];
 
 /// What a run produced.
 #[derive(Debug, Clone)]
@@ -79,6 +81,13 @@ impl Outcome {
         let svg = output::final_shape_svg(last, l0, &title, outlines.as_ref())
             .map_err(|e| AppError::Failed(format!("cannot draw final_shape.svg: {e}")))?;
         put("final_shape.svg", svg.as_bytes())?;
+        let histories = crate::run_plots::timeseries_svg(&scenario.name, &self.rows, &self.frames)
+            .map_err(|e| AppError::Failed(format!("cannot draw timeseries.svg: {e}")))?;
+        put("timeseries.svg", histories.as_bytes())?;
+        let range = output::TensionRange::of(&self.frames, l0);
+        let ranges = crate::run_plots::tension_range_svg(&scenario.name, &range)
+            .map_err(|e| AppError::Failed(format!("cannot draw tension_range.svg: {e}")))?;
+        put("tension_range.svg", ranges.as_bytes())?;
         let json = serde_json::to_string_pretty(&self.summary).map_err(|e| AppError::Failed(e.to_string()))?;
         put("summary.json", json.as_bytes())?;
         output::mark_folder(dir, "run", self.state()).map_err(io(output::MARKER))

@@ -6,7 +6,7 @@ use crate::error::{AppError, Result};
 use serde_json::Value;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
-use towline_io::output::{lines_svg, write_atomic, Line, Marker, MARKER};
+use towline_io::output::{write_atomic, Marker, MARKER};
 
 /// The report's file name.
 pub const REPORT: &str = "report.html";
@@ -70,45 +70,6 @@ fn json_table(v: &Value) -> String {
     out
 }
 
-/// Columns of a CSV text by header name.
-fn columns(csv_text: &str, names: &[&str]) -> Vec<Vec<f64>> {
-    let mut lines = csv_text.lines();
-    let header: Vec<&str> = lines.next().unwrap_or("").split(',').collect();
-    let idx: Vec<Option<usize>> = names.iter().map(|n| header.iter().position(|h| h == n)).collect();
-    let mut cols = vec![Vec::new(); names.len()];
-    for l in lines {
-        let f: Vec<&str> = l.split(',').collect();
-        for (c, i) in cols.iter_mut().zip(&idx) {
-            c.push(i.and_then(|i| f.get(i)).and_then(|x| x.parse().ok()).unwrap_or(f64::NAN));
-        }
-    }
-    cols
-}
-
-/// The time histories of a run (tension, end position, energy terms) as SVG.
-fn timeseries_plot(name: &str, csv_text: &str) -> Option<String> {
-    let names = [
-        "t",
-        "tow_tension",
-        "end_x",
-        "end_y",
-        "end_z",
-        "tow_work",
-        "drag_work",
-        "drag_work_wake",
-        "drag_work_propeller",
-        "energy_residual",
-    ];
-    let c = columns(csv_text, &names);
-    let line = |k: usize| -> Line { (names[k].to_string(), c[0].iter().copied().zip(c[k].iter().copied()).collect()) };
-    let panels = vec![
-        ("tension at the tow point (N)".to_string(), vec![line(1)]),
-        ("free end, frame E (m)".to_string(), vec![line(2), line(3), line(4)]),
-        ("energy budget, running totals (J)".to_string(), vec![line(5), line(6), line(7), line(8), line(9)]),
-    ];
-    lines_svg(&format!("{name}: time histories"), "t (s)", &panels).ok()
-}
-
 fn run_body(dir: &Path) -> Result<(String, String)> {
     let summary: Value = serde_json::from_str(&read(dir, "summary.json")?)
         .map_err(|e| AppError::Input(format!("{}: not a run's summary: {e}", dir.join("summary.json").display())))?;
@@ -122,9 +83,10 @@ fn run_body(dir: &Path) -> Result<(String, String)> {
     if let Ok(svg) = read(dir, "final_shape.svg") {
         b.push_str(&inline_svg(&svg));
     }
-    if let Ok(ts) = read(dir, "timeseries.csv") {
-        if let Some(svg) = timeseries_plot(&name, &ts) {
-            b.push_str("<h2>Time histories</h2>\n");
+    // The run's own plots (written with its results since 2026-12-17; an older folder has none).
+    for (heading, file) in [("Time histories", "timeseries.svg"), ("Tension along the cable", "tension_range.svg")] {
+        if let Ok(svg) = read(dir, file) {
+            let _ = writeln!(b, "<h2>{heading}</h2>");
             b.push_str(&inline_svg(&svg));
         }
     }
@@ -230,8 +192,5 @@ mod tests {
         let s = inline_svg("<?xml version=\"1.0\"?>\n<svg width=\"1\"></svg>");
         assert_eq!(s, "<figure><svg width=\"1\"></svg></figure>\n");
         assert_eq!(esc("a<b & \"c\""), "a&lt;b &amp; &quot;c&quot;");
-        let cols = columns("t,x\n0,1\n1,2\n", &["x", "missing"]);
-        assert_eq!(cols[0], vec![1.0, 2.0]);
-        assert!(cols[1].iter().all(|v| v.is_nan()));
     }
 }

@@ -330,6 +330,7 @@ fn summarise(case: &Case, state: &CableState, recorder: &Recorder, totals: &Tota
         regime: None,
         regime_reason: None,
         regime_evidence: None,
+        tension: towline_io::output::TensionStats::of(&recorder.frames, case.cable.segment_length),
     }
 }
 

@@ -11,6 +11,7 @@ mod results_dir;
 mod study_plot;
 mod summary;
 mod tables;
+mod tension_range;
 pub mod temporary;
 mod vtk;
 
@@ -24,6 +25,7 @@ pub use results_dir::{mark_folder, Committed, ResultsDir};
 pub use study_plot::{regime_colour, region_map_svg, RegionPoint};
 pub use summary::{EnergySummary, RegimeEvidenceSummary, RunError, Summary};
 pub use tables::{write_final_shape, write_timeseries, TimeseriesRow};
+pub use tension_range::{TensionRange, TensionStats};
 pub use vtk::write_pvd_series;
 
 use towline_core::Vec3;

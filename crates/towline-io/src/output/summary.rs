@@ -141,6 +141,9 @@ pub struct Summary {
     pub segments: usize,
     /// The energy budget over the run.
     pub energy: EnergySummary,
+    /// Tension over the run (tow point and along the cable, from the recorded frames); `null`
+    /// only for a run without frames.
+    pub tension: Option<super::TensionStats>,
     /// `"free"`, `"transition"` or `"attached"` (docs/analysis.md "Regimes"); `null` without
     /// a vehicle.
     pub regime: Option<String>,
