@@ -31,6 +31,7 @@ pub mod advice;
 pub mod case;
 pub mod error;
 pub mod flow_cache;
+pub mod flow_lines;
 pub mod flow_query;
 pub mod foam;
 pub mod geometry;

@@ -6,7 +6,8 @@ use towline_io::output::{lines_svg, Frame, Line, TensionRange, TimeseriesRow};
 
 /// `timeseries.svg` of run `name` from its rows and frames (recorded at the same output times).
 pub fn timeseries_svg(name: &str, rows: &[TimeseriesRow], frames: &[Frame]) -> Result<String, String> {
-    let series = |label: &str, f: &dyn Fn(&TimeseriesRow) -> f64| -> Line { (label.to_string(), rows.iter().map(|r| (r.t, f(r))).collect()) };
+    let series =
+        |label: &str, f: &dyn Fn(&TimeseriesRow) -> f64| -> Line { (label.to_string(), rows.iter().map(|r| (r.t, f(r))).collect()) };
     let end = |label: &str, k: usize| -> Line {
         (label.to_string(), frames.iter().filter_map(|f| f.body_positions.last().map(|p| (f.time, p[k]))).collect())
     };

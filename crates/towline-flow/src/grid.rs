@@ -102,8 +102,9 @@ impl GridField {
 
     /// Fills the grid of a field mirror-symmetric about the plane y = 0, u(x, −y, z) =
     /// M u(x, y, z) with M = diag(1, −1, 1): `f` is evaluated on the nodes with y ≥ 0 only and the
-    /// rest are their mirror images. The y axis must be symmetric about 0 (checked; otherwise the
-    /// whole grid is evaluated).
+    /// rest are their mirror images; on the plane the lateral component is set to 0, as symmetry
+    /// requires. The y axis must be symmetric about 0 (checked; otherwise the whole grid is
+    /// evaluated).
     pub fn from_fn_mirrored_y(x: Axis, y: Axis, z: Axis, f: impl Fn(&[Vec3], &mut [Vec3]) + Sync) -> Self {
         let ny = y.lines.len();
         let symmetric = (0..ny).all(|j| (y.lines[j] + y.lines[ny - 1 - j]).abs() <= 1e-12 * (1.0 + y.lines[j].abs()));
@@ -119,7 +120,12 @@ impl GridField {
             for j in 0..ny {
                 let (jj, sign) = if j >= j0 { (j - j0, 1.0) } else { (ny - 1 - j - j0, -1.0) };
                 let row = nx * (jj + nh * k);
-                values.extend(upper.values[row..row + nx].iter().map(|v| [v[0], sign * v[1], v[2]]));
+                // On the plane itself the lateral component of a mirror-symmetric field
+                // vanishes; `f` alone may not give exactly that where the plane runs through a
+                // thin surface's edge (the sail's trailing edge), whose one-sided near-wall
+                // value would otherwise stand on the plane.
+                let on_plane = j == j0;
+                values.extend(upper.values[row..row + nx].iter().map(|v| [v[0], if on_plane { 0.0 } else { sign * v[1] }, v[2]]));
             }
         }
         Self { x, y, z, values }

@@ -101,6 +101,41 @@ pub enum FlowCommand {
     Export(FlowExportArgs),
     /// The vehicle's resistance (friction and pressure parts) and propeller thrust, as JSON.
     Forces(FlowForcesArgs),
+    /// Velocity and vorticity along lines behind the sail at several heights above the hull
+    /// top (the paper's Fig. 11), as CSV, and optionally a plot.
+    Lines(FlowLinesArgs),
+}
+
+/// `towline flow lines SCENARIO --out F.csv [--plot P.svg] [--heights H,H,…]`
+#[derive(Debug, Args)]
+pub struct FlowLinesArgs {
+    /// Scenario file (TOML).
+    pub scenario: PathBuf,
+    /// Output CSV: line,height,x,y,z,u,v,w,vorticity_x,vorticity_y,vorticity_z,vorticity.
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Also draw the vorticity magnitude and |u|/U along each line into this SVG.
+    #[arg(long)]
+    pub plot: Option<PathBuf>,
+    /// Heights above the hull top, m (default 0.03,0.06,0.10,0.15,0.20,0.30).
+    #[arg(long, value_delimiter = ',')]
+    pub heights: Vec<f64>,
+    /// Body-frame x where the lines start, m (default the sail's trailing edge, −1.293).
+    #[arg(long, allow_hyphen_values = true)]
+    pub from: Option<f64>,
+    /// Body-frame x where they end, m (default 1.5 m aft of the start).
+    #[arg(long, allow_hyphen_values = true)]
+    pub to: Option<f64>,
+    /// Points per line (default 301).
+    #[arg(long)]
+    pub points: Option<usize>,
+    /// Override a scenario key.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Write even where the destination holds files towline did not write (docs/outputs.md):
+    /// towline then writes beside them and replaces only its own files.
+    #[arg(long)]
+    pub force: bool,
 }
 
 /// `towline flow sample SCENARIO --points P.csv --out V.csv`

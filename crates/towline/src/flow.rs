@@ -1,13 +1,17 @@
-//! `towline flow sample | export | forces`: the scenario's flow field relative to the vehicle,
+//! `towline flow sample | export | forces | lines`: the scenario's flow field relative to the vehicle,
 //! in the body frame, for its state at t = 0 (docs/flow.md).
 
-use crate::cli::{FlowCommand, FlowExportArgs, FlowForcesArgs, FlowSampleArgs};
+use crate::cli::{FlowCommand, FlowExportArgs, FlowForcesArgs, FlowLinesArgs, FlowSampleArgs};
 use crate::outputs::{failure, flow_cache, load_scenario, output_failure, say_notes};
 use crate::progress::Progress;
 use crate::Failure;
 use std::fmt::Write;
+use towline_app::flow_lines::{lines_csv, lines_plot, sample_lines, LineSet};
 use towline_app::flow_query::{export_grid, forces as flow_forces, outside_warning, read_points, RelativeFlow};
-use towline_io::output::{towline_flow_sample, towline_vtk_xml, write_vti, write_vtu, GridData, OutputFile, FLOW_SAMPLE_HEADER};
+use towline_io::output::{
+    towline_flow_lines, towline_flow_lines_plot, towline_flow_sample, towline_vtk_xml, write_vti, write_vtu, GridData, OutputFile,
+    FLOW_LINES_PLOT_MARK, FLOW_SAMPLE_HEADER,
+};
 
 /// Runs a `flow` subcommand.
 pub fn run(cmd: &FlowCommand) -> Result<(), Failure> {
@@ -15,7 +19,46 @@ pub fn run(cmd: &FlowCommand) -> Result<(), Failure> {
         FlowCommand::Sample(a) => sample(a),
         FlowCommand::Export(a) => export(a),
         FlowCommand::Forces(a) => forces(a),
+        FlowCommand::Lines(a) => lines(a),
     }
+}
+
+fn lines(a: &FlowLinesArgs) -> Result<(), Failure> {
+    let s = load_scenario(Some(&a.scenario), &a.set)?;
+    let mut set = LineSet::default();
+    if !a.heights.is_empty() {
+        set.heights = a.heights.clone();
+    }
+    if let Some(x) = a.from {
+        set.x_end = x + (set.x_end - set.x_start);
+        set.x_start = x;
+    }
+    if let Some(x) = a.to {
+        set.x_end = x;
+    }
+    if let Some(n) = a.points {
+        set.points = n;
+    }
+    set.check().map_err(|e| Failure::BadInput(format!("--heights/--from/--to/--points: {e}")))?;
+    // Both outputs are checked before the flow field is built.
+    let out = OutputFile::prepare(&a.out, a.force, towline_flow_lines, &[("SCENARIO", &a.scenario)]).map_err(output_failure)?;
+    say_notes(out.notes());
+    let plot = match &a.plot {
+        Some(p) => Some(
+            OutputFile::prepare(p, a.force, towline_flow_lines_plot, &[("SCENARIO", &a.scenario), ("--out", &a.out)])
+                .map_err(output_failure)?,
+        ),
+        None => None,
+    };
+    let flow = RelativeFlow::of(&s, &flow_cache()).map_err(failure)?;
+    let points = sample_lines(&flow, &set).map_err(Failure::BadInput)?;
+    if let Some(p) = plot {
+        let svg = lines_plot(&format!("{}: behind the sail", s.name), &points, flow.speed).map_err(Failure::RunFailed)?;
+        p.write_and_commit(format!("{FLOW_LINES_PLOT_MARK}{svg}").as_bytes()).map_err(output_failure)?;
+    }
+    out.write_and_commit(lines_csv(&points).as_bytes()).map_err(output_failure)?;
+    println!("{}: {} lines × {} points", a.out.display(), set.heights.len(), set.points);
+    Ok(())
 }
 
 fn sample(a: &FlowSampleArgs) -> Result<(), Failure> {

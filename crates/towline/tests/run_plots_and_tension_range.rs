@@ -13,13 +13,24 @@ fn a_transient_run_writes_its_plots_and_tension_statistics_that_agree_with_its_t
     // Released straight and unstretched: the tension rises from zero and settles, so the range
     // over the run is wide.
     let o = Command::new(env!("CARGO_BIN_EXE_towline"))
-        .args(["run", &scenario, "--quiet", "--out", out.to_str().unwrap(), "--set", "initial.shape=\"straight\"", "--set", "simulation.duration=8"])
+        .args([
+            "run",
+            &scenario,
+            "--quiet",
+            "--out",
+            out.to_str().unwrap(),
+            "--set",
+            "initial.shape=\"straight\"",
+            "--set",
+            "simulation.duration=8",
+        ])
         .output()
         .expect("towline runs");
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    for (file, words) in
-        [("timeseries.svg", ["time histories", "tow_tension", "energy_residual"]), ("tension_range.svg", ["tension along the cable", "greatest", "least"])]
-    {
+    for (file, words) in [
+        ("timeseries.svg", ["time histories", "tow_tension", "energy_residual"]),
+        ("tension_range.svg", ["tension along the cable", "greatest", "least"]),
+    ] {
         let svg = std::fs::read_to_string(out.join(file)).unwrap_or_else(|e| panic!("{file}: {e}"));
         assert!(svg.contains("<svg") && svg.contains("<polyline"), "{file} draws no lines");
         for w in words {

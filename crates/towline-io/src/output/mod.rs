@@ -11,14 +11,15 @@ mod results_dir;
 mod study_plot;
 mod summary;
 mod tables;
-mod tension_range;
 pub mod temporary;
+mod tension_range;
 mod vtk;
 
 pub use flow_vtk::{write_vti, write_vtu, Grid, GridData};
 pub use marker::{Marker, ResultState, MARKER};
 pub use output_file::{
-    towline_flow_sample, towline_stl, towline_vtk_xml, write_atomic, OutputFile, Signature, FLOW_SAMPLE_HEADER, VTK_XML_MARK,
+    towline_flow_lines, towline_flow_lines_plot, towline_flow_sample, towline_stl, towline_vtk_xml, write_atomic, OutputFile, Signature,
+    FLOW_LINES_HEADER, FLOW_LINES_PLOT_MARK, FLOW_SAMPLE_HEADER, VTK_XML_MARK,
 };
 pub use plot::{final_shape_svg, lines_svg, sweep_shapes_svg, Line};
 pub use results_dir::{mark_folder, Committed, ResultsDir};

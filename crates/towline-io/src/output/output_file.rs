@@ -184,5 +184,22 @@ pub fn towline_flow_sample(head: &[u8]) -> bool {
     head.starts_with(FLOW_SAMPLE_HEADER.as_bytes())
 }
 
+/// Whether a file's first bytes are `towline flow lines` output.
+pub fn towline_flow_lines(head: &[u8]) -> bool {
+    head.starts_with(FLOW_LINES_HEADER.as_bytes())
+}
+
+/// The header line of `towline flow lines` output.
+pub const FLOW_LINES_HEADER: &str = "line,height,x,y,z,u,v,w,vorticity_x,vorticity_y,vorticity_z,vorticity\n";
+
+/// The comment that opens the plot of `towline flow lines --plot` (before the `<svg>` element).
+pub const FLOW_LINES_PLOT_MARK: &str = "<!-- towline flow lines plot -->
+";
+
+/// Whether a file's first bytes are a `towline flow lines` plot.
+pub fn towline_flow_lines_plot(head: &[u8]) -> bool {
+    head.starts_with(FLOW_LINES_PLOT_MARK.as_bytes())
+}
+
 /// The header line of `towline flow sample` output.
 pub const FLOW_SAMPLE_HEADER: &str = "x,y,z,u,v,w,cp,inside,outside\n";

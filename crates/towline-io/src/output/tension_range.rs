@@ -63,7 +63,8 @@ impl TensionStats {
     /// The statistics over `frames`; `None` for no frames or a cable without nodes.
     pub fn of(frames: &[Frame], segment_length: f64) -> Option<Self> {
         let first = frames.first()?.tensions.first()?;
-        let mut out = Self { tow_min: *first, tow_mean: 0.0, tow_max: *first, cable_max: f64::NEG_INFINITY, cable_max_s: 0.0, cable_max_time: 0.0 };
+        let mut out =
+            Self { tow_min: *first, tow_mean: 0.0, tow_max: *first, cable_max: f64::NEG_INFINITY, cable_max_s: 0.0, cable_max_time: 0.0 };
         for f in frames {
             let tow = f.tensions.first().copied().unwrap_or(f64::NAN);
             out.tow_min = out.tow_min.min(tow);
@@ -88,7 +89,13 @@ mod tests {
 
     fn frame(time: f64, tensions: Vec<f64>) -> Frame {
         let n = tensions.len();
-        Frame { time, positions: vec![Vec3::zeros(); n], body_positions: vec![Vec3::zeros(); n], velocities: vec![Vec3::zeros(); n], tensions }
+        Frame {
+            time,
+            positions: vec![Vec3::zeros(); n],
+            body_positions: vec![Vec3::zeros(); n],
+            velocities: vec![Vec3::zeros(); n],
+            tensions,
+        }
     }
 
     #[test]
