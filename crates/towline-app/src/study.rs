@@ -507,6 +507,18 @@ pub fn run_study(
             let _ = Case::build(&r.scenario, cache);
         })
     });
+    // The flow behind the sail in each condition (the paper's Fig. 11), from the fields just built.
+    let behind_sail: Vec<(String, String)> = firsts
+        .iter()
+        .filter(|r| r.scenario.vehicle.model == towline_vehicle::vehicle::VehicleModel::SuboffAff8)
+        .filter_map(|r| {
+            let flow = crate::flow_query::RelativeFlow::of(&r.scenario, cache).ok()?;
+            let points = crate::flow_lines::sample_lines(&flow, &crate::flow_lines::LineSet::default()).ok()?;
+            let name = if r.varied.is_empty() { r.condition.clone() } else { format!("{}, {}", r.condition, r.varied.join(", ")) };
+            let svg = crate::flow_lines::lines_plot(&format!("{name}: behind the sail"), &points, flow.speed).ok()?;
+            Some((name, svg))
+        })
+        .collect();
     let fields_s = fields_started.elapsed().as_secs_f64();
     let runs_started = std::time::Instant::now();
     let count = Mutex::new(0usize);
@@ -535,13 +547,16 @@ pub fn run_study(
             })
             .collect()
     });
-    Ok(StudyDone { runs: done, fields_s, runs_s: runs_started.elapsed().as_secs_f64() })
+    Ok(StudyDone { runs: done, behind_sail, fields_s, runs_s: runs_started.elapsed().as_secs_f64() })
 }
 
 /// The runs of a study, done, and where its wall time went.
 pub struct StudyDone {
     /// Every run, in plan order.
     pub runs: Vec<Done>,
+    /// Per condition (and varied values) of an AFF-8 study, its name and the plot of the
+    /// vorticity and speed along lines behind the sail (docs/flow.md "Lines behind the sail").
+    pub behind_sail: Vec<(String, String)>,
     /// Wall time building the flow fields (one per condition, before the runs), s.
     pub fields_s: f64,
     /// Wall time of the runs themselves, s.
@@ -602,7 +617,12 @@ fn panel_name(r: &StudyRow) -> String {
 /// Writes the study into `results`: each run's folder under `runs/` (taken-over runs are
 /// copied from their earlier folder), `study.csv`, `study.json`, `region_map.svg` and
 /// `plots/shapes-<panel>.svg`; then, in place, `report.html`.
-pub fn commit(spec: &StudySpec, done: &[Done], results: towline_io::output::ResultsDir) -> Result<towline_io::output::Committed> {
+pub fn commit(
+    spec: &StudySpec,
+    done: &[Done],
+    behind_sail: &[(String, String)],
+    results: towline_io::output::ResultsDir,
+) -> Result<towline_io::output::Committed> {
     let base = spec.scenario.as_ref().map(|p| p.display().to_string());
     for d in done {
         let folder = results.path(&format!("runs/{}", d.run.id));
@@ -647,6 +667,9 @@ pub fn commit(spec: &StudySpec, done: &[Done], results: towline_io::output::Resu
     let title = format!("{}: regimes of {} tow points", spec.name, spec.tow_points.len());
     if let Ok(svg) = region_map_svg(&title, &points, outlines.as_ref()) {
         results.write("region_map.svg", svg.as_bytes())?;
+    }
+    for (name, svg) in behind_sail {
+        results.write(&format!("plots/behind-sail-{}.svg", slug(name)), svg.as_bytes())?;
     }
     // Final shapes over the hull, one plot per panel.
     let mut panels: Vec<String> = Vec::new();

@@ -82,13 +82,17 @@ fn runs_share_one_field_a_failure_stays_in_its_row_and_a_second_study_runs_only_
         .push(Variant { name: "rk4-too-coarse".into(), set: vec!["simulation.integrator=rk4".into(), "simulation.time_step=0.01".into()] });
     let runs = plan(&s, &[], &[]).unwrap();
     assert_eq!(runs.len(), 8);
-    let done = run_study(runs, &cache, 2, None, &finished_runs(&out), &|_, _| {}).unwrap().runs;
+    let studied = run_study(runs, &cache, 2, None, &finished_runs(&out), &|_, _| {}).unwrap();
+    let (done, behind_sail) = (studied.runs, studied.behind_sail);
     assert_eq!(cache.builds(), 1, "one vehicle state, one field");
+    // One plot of the flow behind the sail per condition (both share the state's field).
+    assert_eq!(behind_sail.len(), 2, "{:?}", behind_sail.iter().map(|b| &b.0).collect::<Vec<_>>());
     let failed: Vec<&str> = done.iter().filter(|d| d.row.error.is_some()).map(|d| d.run.id.as_str()).collect();
     assert!(!failed.is_empty() && failed.iter().all(|id| id.contains("rk4-too-coarse")), "{failed:?}");
     assert!(done.iter().filter(|d| d.run.condition == "straight").all(|d| d.row.error.is_none() && !d.row.regime.is_empty()));
     let results = ResultsDir::prepare(&out, "study", STUDY_ENTRIES, false).unwrap();
-    let committed = commit(&s, &done, results).unwrap();
+    let committed = commit(&s, &done, &behind_sail, results).unwrap();
+    assert!(committed.dir.join("plots/behind-sail-straight.svg").exists());
     // Partial (a run failed): the results go to out.partial, with the report.
     let table = std::fs::read_to_string(committed.dir.join("study.csv")).unwrap();
     assert_eq!(table.lines().count(), 9);
@@ -106,7 +110,7 @@ fn runs_share_one_field_a_failure_stays_in_its_row_and_a_second_study_runs_only_
     assert_eq!(ran.len(), 2, "{ran:?}");
     assert!(ran.iter().all(|id| id.ends_with("paper-12")));
     let results = ResultsDir::prepare(&out, "study", STUDY_ENTRIES, false).unwrap();
-    let committed = commit(&s, &done, results).unwrap();
+    let committed = commit(&s, &done, &[], results).unwrap();
     assert_eq!(committed.dir, out);
     let table = std::fs::read_to_string(out.join("study.csv")).unwrap();
     assert_eq!(table.lines().count(), 7);

@@ -46,12 +46,12 @@ pub fn run(args: &StudyArgs) -> Result<(), Failure> {
     let total = runs.len();
     let bar = Progress::count(total as u64, "runs", args.quiet);
     let threads = args.jobs.unwrap_or(0);
-    let StudyDone { runs: done, fields_s, runs_s } =
+    let StudyDone { runs: done, behind_sail, fields_s, runs_s } =
         run_study(runs, &cache, threads, spec.scenario.as_deref(), &earlier, &|_, _| bar.advance(1)).map_err(failure)?;
     bar.finish();
     let ran = planned.elapsed().as_secs_f64();
     let writing = Instant::now();
-    let committed = commit(&spec, &done, staged).map_err(failure)?;
+    let committed = commit(&spec, &done, &behind_sail, staged).map_err(failure)?;
     let wrote = writing.elapsed().as_secs_f64();
     let failed: Vec<String> = done.iter().filter_map(|d| d.row.error.as_ref().map(|e| format!("{}: {e}", d.run.id))).collect();
     let taken = done.iter().filter(|d| matches!(d.source, Source::Earlier(_))).count();
