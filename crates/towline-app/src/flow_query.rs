@@ -16,6 +16,24 @@ use towline_flow::vehicle_flow::DisturbanceTrack;
 use towline_import::ImportedField;
 use towline_io::scenario::{FlowModel, Scenario};
 
+/// The flow relative to the body and whether each point is inside the vehicle, at every point of
+/// `grid` (x fastest), sampled in parallel on rayon's threads one x row at a time; `progress`
+/// is called with the number of points of each finished row.
+pub fn sample_grid(flow: &RelativeFlow, grid: &towline_io::output::Grid, progress: &(dyn Fn(u64) + Sync)) -> (Vec<Vec3>, Vec<bool>) {
+    use rayon::prelude::*;
+    let mut velocity = vec![Vec3::zeros(); grid.len()];
+    let mut inside = vec![false; grid.len()];
+    let nx = grid.nx.max(1);
+    velocity.par_chunks_mut(nx).zip(inside.par_chunks_mut(nx)).enumerate().for_each(|(row, (u, ins))| {
+        let (j, k) = (row % grid.ny, row / grid.ny);
+        for (i, (ui, inside_i)) in u.iter_mut().zip(ins.iter_mut()).enumerate() {
+            (*ui, *inside_i) = flow.at(&grid.point(i, j, k));
+        }
+        progress(u.len() as u64);
+    });
+    (velocity, inside)
+}
+
 /// The most grid points `flow export` samples (about 0.6 GB of VTK text at 5·10⁶).
 pub const MAX_EXPORT_POINTS: usize = 5_000_000;
 

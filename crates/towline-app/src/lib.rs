@@ -45,6 +45,7 @@ pub mod scenario;
 pub mod state;
 pub mod study;
 pub mod sweep;
+pub mod threads;
 pub mod track;
 
 pub use case::Case;

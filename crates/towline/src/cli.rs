@@ -8,6 +8,10 @@ use std::path::PathBuf;
 #[derive(Debug, Parser)]
 #[command(name = "towline", version, about, long_about = None)]
 pub struct Cli {
+    /// Threads for parallel work (field builds, flow export, sweeps, studies); default one per
+    /// core, or RAYON_NUM_THREADS. A study's -j sets its own.
+    #[arg(long, global = true, value_name = "N")]
+    pub threads: Option<usize>,
     /// What to do.
     #[command(subcommand)]
     pub command: Command,

@@ -7,7 +7,7 @@ use crate::progress::Progress;
 use crate::Failure;
 use std::fmt::Write;
 use towline_app::flow_lines::{lines_csv, lines_plot, sample_lines, LineSet};
-use towline_app::flow_query::{export_grid, forces as flow_forces, outside_warning, read_points, RelativeFlow};
+use towline_app::flow_query::{export_grid, forces as flow_forces, outside_warning, read_points, sample_grid, RelativeFlow};
 use towline_io::output::{
     towline_flow_lines, towline_flow_lines_plot, towline_flow_sample, towline_vtk_xml, write_vti, write_vtu, GridData, OutputFile,
     FLOW_LINES_PLOT_MARK, FLOW_SAMPLE_HEADER,
@@ -94,16 +94,7 @@ fn export(a: &FlowExportArgs) -> Result<(), Failure> {
     say_notes(out.notes());
     let flow = RelativeFlow::of(&s, &flow_cache()).map_err(failure)?;
     let bar = Progress::count(grid.len() as u64, "sampling the flow", false);
-    let mut velocity = Vec::with_capacity(grid.len());
-    let mut inside = Vec::with_capacity(grid.len());
-    for (n, p) in grid.points().enumerate() {
-        let (u, ins) = flow.at(&p);
-        velocity.push(u);
-        inside.push(ins);
-        if n % grid.nx == grid.nx - 1 {
-            bar.advance(grid.nx as u64);
-        }
-    }
+    let (velocity, inside) = sample_grid(&flow, &grid, &|n| bar.advance(n));
     bar.finish();
     let vorticity = grid.vorticity(&velocity);
     let cp: Vec<f64> = velocity.iter().map(|u| flow.cp(u)).collect();

@@ -28,6 +28,12 @@ pub enum Failure {
 
 fn main() -> ExitCode {
     let args = cli::Cli::parse();
+    if let Some(n) = args.threads {
+        if let Err(e) = towline_app::threads::use_threads(n) {
+            eprintln!("towline: run failed: {e}");
+            return ExitCode::from(1);
+        }
+    }
     // Ctrl-C or SIGTERM: remove this process's unfinished outputs (staging folders, temporary
     // files) before exiting, so an interrupted command leaves nothing behind (docs/outputs.md).
     let _ = ctrlc::set_handler(|| {

@@ -74,3 +74,18 @@ fn behind_the_sail_the_centreplane_flow_is_symmetric_and_its_layers_carry_the_vo
     std::fs::remove_dir_all(dir).unwrap();
     std::fs::remove_dir_all(plot_dir).unwrap();
 }
+
+#[test]
+fn the_lines_do_not_depend_on_the_number_of_threads() {
+    let (many, d1) = lines("threads-default", &scenario("default.toml"), &["--heights", "0.05,0.2", "--points", "41"]);
+    let (one, d2) = lines("threads-one", &scenario("default.toml"), &["--heights", "0.05,0.2", "--points", "41", "--threads", "1"]);
+    assert_eq!(many.len(), one.len());
+    for (a, b) in many.iter().zip(&one) {
+        for (x, y) in a.iter().zip(b) {
+            // The LU's parallel blocking may round differently; the field is otherwise the same.
+            assert!((x - y).abs() <= 1e-6 * (1.0 + x.abs()), "{a:?} against {b:?}");
+        }
+    }
+    std::fs::remove_dir_all(d1).unwrap();
+    std::fs::remove_dir_all(d2).unwrap();
+}
