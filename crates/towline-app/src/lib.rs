@@ -47,6 +47,7 @@ pub mod study;
 pub mod sweep;
 pub mod threads;
 pub mod track;
+pub mod version;
 
 pub use case::Case;
 pub use error::{AppError, Result};

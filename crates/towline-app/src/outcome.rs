@@ -9,8 +9,17 @@ use towline_io::output::{self, Committed, Frame, ResultState, ResultsDir, Summar
 use towline_io::Scenario;
 
 /// The top-level entries a run writes into its results folder.
-pub const RUN_ENTRIES: &[&str] =
-    &["summary.json", "final_shape.csv", "timeseries.csv", "final_shape.svg", "timeseries.svg", "tension_range.svg", "cable.pvd", "cable"];
+pub const RUN_ENTRIES: &[&str] = &[
+    "summary.json",
+    "scenario.resolved.toml",
+    "final_shape.csv",
+    "timeseries.csv",
+    "final_shape.svg",
+    "timeseries.svg",
+    "tension_range.svg",
+    "cable.pvd",
+    "cable",
+];
 
 /// What a run produced.
 #[derive(Debug, Clone)]
@@ -70,6 +79,14 @@ impl Outcome {
         let l0 = self.segment_length;
         let last = self.frames.last().ok_or_else(|| AppError::Failed("internal: a run without frames".into()))?;
         put("final_shape.csv", output::write_final_shape(last, l0).as_bytes())?;
+        // Every key with its value, defaults and overrides applied: `towline run` on it again
+        // reproduces this run.
+        let resolved = format!(
+            "# The scenario of this run as towline {} read it: every key, defaults and --set overrides\n# applied, paths absolute. `towline run` on this file reproduces the run.\n{}",
+            crate::version::long_version(),
+            scenario.resolved
+        );
+        put("scenario.resolved.toml", resolved.as_bytes())?;
         put("timeseries.csv", output::write_timeseries(&self.rows).as_bytes())?;
         if scenario.simulation.vtk {
             for (name, contents) in output::write_pvd_series(&self.frames) {

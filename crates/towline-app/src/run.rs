@@ -296,6 +296,9 @@ fn summarise(case: &Case, state: &CableState, recorder: &Recorder, totals: &Tota
     let lateral_deviation_deg = whole.y.atan2((whole.x * whole.x + whole.z * whole.z).sqrt()).to_degrees();
     let arr = |v: Vec3| [v.x, v.y, v.z];
     Summary {
+        towline_version: crate::version::VERSION.to_string(),
+        git_hash: crate::version::GIT_HASH.map(str::to_string),
+        overrides: scenario.overrides.iter().map(|o| o.argument.clone()).collect(),
         name: scenario.name.clone(),
         scenario: scenario.source.clone(),
         tow_point_body: arr(case.tow_point),

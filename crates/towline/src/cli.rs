@@ -6,7 +6,7 @@ use std::path::PathBuf;
 /// towline — predicts what an underwater towed cable does in the flow field of the vehicle
 /// that tows it (lumped-mass cable, Gu & Wang 2024).
 #[derive(Debug, Parser)]
-#[command(name = "towline", version, about, long_about = None)]
+#[command(name = "towline", version = towline_app::version::long_version(), about, long_about = None)]
 pub struct Cli {
     /// Threads for parallel work (field builds, flow export, sweeps, studies); default one per
     /// core, or RAYON_NUM_THREADS. A study's -j sets its own.

@@ -73,6 +73,12 @@ impl From<EnergyBudget> for EnergySummary {
 /// The run's headline numbers. Field names are a contract (docs/outputs.md).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Summary {
+    /// The towline version that ran it.
+    pub towline_version: String,
+    /// The git commit it was built from, when built from a checkout.
+    pub git_hash: Option<String>,
+    /// The `--set KEY=VALUE` overrides given, in order (scenario.resolved.toml has them applied).
+    pub overrides: Vec<String>,
     /// Scenario name.
     pub name: String,
     /// Scenario file.

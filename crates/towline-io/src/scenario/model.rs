@@ -36,6 +36,10 @@ pub struct Scenario {
     pub simulation: SimulationSpec,
     /// `[contact]`: the contact law with the vehicle surface (used when the vehicle has one).
     pub contact: ContactSpec,
+    /// The scenario as read: every key with its value, defaults and `--set` overrides included,
+    /// paths made absolute (written as scenario.resolved.toml; reading it gives this scenario
+    /// again).
+    pub resolved: toml::Table,
 }
 
 /// `[contact]`.

@@ -4,6 +4,7 @@
 use super::model::*;
 use super::{Override, MAX_NAME_CHARS};
 use crate::error::ScenarioError;
+use std::cell::RefCell;
 use towline_core::cable::{CableProperties, DragLaw, EndBody, InternalDamping, DEFAULT_SEGMENTS};
 use towline_core::environment::Environment;
 use towline_core::integrate::IntegratorKind;
@@ -45,9 +46,41 @@ struct Section<'a> {
     path: String,
     table: Option<&'a toml::Table>,
     known: Vec<&'static str>,
+    /// The scenario as resolved: every key read, with its value or its default (shared by all
+    /// sections; written as scenario.resolved.toml).
+    resolved: &'a RefCell<toml::Table>,
+}
+
+/// The table at dotted `path` (with `name[k]` for an array's entry) inside `root`, made where
+/// missing; None where the path runs into something else.
+fn table_at<'t>(root: &'t mut toml::Table, path: &str) -> Option<&'t mut toml::Table> {
+    let mut t = root;
+    for seg in path.split('.').filter(|s| !s.is_empty()) {
+        let (name, index) = match seg.find('[') {
+            Some(i) => (&seg[..i], seg[i + 1..].trim_end_matches(']').parse::<usize>().ok()),
+            None => (seg, None),
+        };
+        let entry = t.entry(name).or_insert_with(|| toml::Value::Table(toml::Table::new()));
+        t = match (entry, index) {
+            (toml::Value::Table(inner), None) => inner,
+            (toml::Value::Array(a), Some(i)) => match a.get_mut(i) {
+                Some(toml::Value::Table(inner)) => inner,
+                _ => return None,
+            },
+            _ => return None,
+        };
+    }
+    Some(t)
 }
 
 impl<'a> Section<'a> {
+    /// Records `key = value` in the resolved scenario.
+    fn record(&self, key: &str, value: toml::Value) {
+        if let Some(t) = table_at(&mut self.resolved.borrow_mut(), &self.path) {
+            t.insert(key.to_string(), value);
+        }
+    }
+
     fn key(&self, key: &str) -> String {
         if self.path.is_empty() {
             key.to_string()
@@ -72,14 +105,16 @@ impl<'a> Section<'a> {
     }
 
     fn number(&mut self, key: &'static str, default: f64, rule: Rule) -> Result<f64, ScenarioError> {
-        match self.raw(key) {
-            None => Ok(default),
+        let x = match self.raw(key) {
+            None => default,
             Some(v) => {
                 let x = as_number(v).ok_or_else(|| self.error(key, v, "must be a number"))?;
                 rule.check(x).map_err(|r| self.error(key, v, r))?;
-                Ok(x)
+                x
             }
-        }
+        };
+        self.record(key, toml::Value::Float(x));
+        Ok(x)
     }
 
     fn optional_number(&mut self, key: &'static str, rule: Rule) -> Result<Option<f64>, ScenarioError> {
@@ -92,37 +127,55 @@ impl<'a> Section<'a> {
     }
 
     fn integer(&mut self, key: &'static str, default: i64, min: i64, max: i64) -> Result<i64, ScenarioError> {
-        match self.raw(key) {
-            None => Ok(default),
+        let n = match self.raw(key) {
+            None => default,
             Some(v) => {
                 let n = v.as_integer().ok_or_else(|| self.error(key, v, "must be a whole number"))?;
                 if n < min || n > max {
                     return Err(self.error(key, v, format!("must be a whole number from {min} to {max}")));
                 }
-                Ok(n)
+                n
             }
-        }
+        };
+        self.record(key, toml::Value::Integer(n));
+        Ok(n)
     }
 
     fn boolean(&mut self, key: &'static str, default: bool) -> Result<bool, ScenarioError> {
-        match self.raw(key) {
-            None => Ok(default),
-            Some(v) => v.as_bool().ok_or_else(|| self.error(key, v, "must be true or false")),
-        }
+        let b = match self.raw(key) {
+            None => default,
+            Some(v) => v.as_bool().ok_or_else(|| self.error(key, v, "must be true or false"))?,
+        };
+        self.record(key, toml::Value::Boolean(b));
+        Ok(b)
     }
 
+    /// A string; an absent key with an empty default (an optional path) is not recorded.
     fn string(&mut self, key: &'static str, default: &str) -> Result<(String, Option<&'a toml::Value>), ScenarioError> {
-        match self.raw(key) {
-            None => Ok((default.to_string(), None)),
-            Some(v) => v.as_str().map(|s| (s.to_string(), Some(v))).ok_or_else(|| self.error(key, v, "must be a string")),
+        let out = match self.raw(key) {
+            None => (default.to_string(), None),
+            Some(v) => v.as_str().map(|s| (s.to_string(), Some(v))).ok_or_else(|| self.error(key, v, "must be a string"))?,
+        };
+        if out.1.is_some() || !default.is_empty() {
+            self.record(key, toml::Value::String(out.0.clone()));
         }
+        Ok(out)
     }
 
     fn vec3(&mut self, key: &'static str, default: [f64; 3], rule: Rule) -> Result<[f64; 3], ScenarioError> {
-        match self.raw(key) {
-            None => Ok(default),
-            Some(v) => self.parse_vec3(key, v, rule),
-        }
+        let v = match self.raw(key) {
+            None => default,
+            Some(v) => self.parse_vec3(key, v, rule)?,
+        };
+        self.record(key, toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect()));
+        Ok(v)
+    }
+
+    /// Records a path as the absolute path it was resolved to, so that the resolved scenario
+    /// works from wherever it is written.
+    fn record_path(&self, key: &str, resolved: &std::path::Path) {
+        let absolute = std::path::absolute(resolved).unwrap_or_else(|_| resolved.to_path_buf());
+        self.record(key, toml::Value::String(absolute.display().to_string()));
     }
 
     fn parse_vec3(&self, key: &str, v: &toml::Value, rule: Rule) -> Result<[f64; 3], ScenarioError> {
@@ -143,7 +196,9 @@ impl<'a> Section<'a> {
             Some(toml::Value::Table(t)) => Some(t),
             Some(v) => return Err(self.error(key, v, "must be a table")),
         };
-        Ok(Section { file: self.file, overridden: self.overridden, path, table, known: Vec::new() })
+        // Made even when absent, so that its defaults have a table to go to.
+        let _ = table_at(&mut self.resolved.borrow_mut(), &path);
+        Ok(Section { file: self.file, overridden: self.overridden, path, table, known: Vec::new(), resolved: self.resolved })
     }
 
     /// Unknown keys are errors.
@@ -196,7 +251,8 @@ pub(super) fn origin(file: &str, overridden: &[Override], key: &str) -> String {
 }
 
 pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> Result<Scenario, ScenarioError> {
-    let mut root = Section { file, overridden, path: String::new(), table: Some(table), known: Vec::new() };
+    let resolved = RefCell::new(toml::Table::new());
+    let mut root = Section { file, overridden, path: String::new(), table: Some(table), known: Vec::new(), resolved: &resolved };
     let (name, name_raw) = root.string("name", "towline-run")?;
     if name.is_empty() || name.contains(['/', '\\']) || name.chars().any(char::is_control) || name == "." || name == ".." {
         return Err(root.error(
@@ -270,7 +326,11 @@ pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> 
     };
     let anchor = match b.raw("anchor") {
         None => None,
-        Some(v) => Some(Vec3::from(b.parse_vec3("anchor", v, Rule::Finite)?)),
+        Some(v) => {
+            let a = b.parse_vec3("anchor", v, Rule::Finite)?;
+            b.record("anchor", toml::Value::Array(a.iter().map(|x| toml::Value::Float(*x)).collect()));
+            Some(Vec3::from(a))
+        }
     };
     b.finish()?;
 
@@ -299,6 +359,7 @@ pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> 
     c.finish()?;
     root.finish()?;
     Ok(Scenario {
+        resolved: resolved.take(),
         name,
         source: file.to_string(),
         overrides: overridden.to_vec(),
@@ -323,9 +384,15 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
     let model = VehicleModel::parse(&model).expect("checked by one_of");
     let speed = v.number("speed", 0.0, Rule::NonNegative)?;
     let (tow_point, tow_point_label) = match v.raw("tow_point") {
-        None => (Vec3::zeros(), "[0, 0, 0]".to_string()),
+        None => {
+            v.record("tow_point", toml::Value::Array(vec![toml::Value::Float(0.0); 3]));
+            (Vec3::zeros(), "[0, 0, 0]".to_string())
+        }
         Some(toml::Value::String(s)) => match towline_vehicle::tow_points::preset(s) {
-            Some(p) => (p, s.clone()),
+            Some(p) => {
+                v.record("tow_point", toml::Value::String(s.clone()));
+                (p, s.clone())
+            }
             None => {
                 return Err(v.error(
                     "tow_point",
@@ -350,6 +417,7 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
         }
         Some(val) => {
             let p = v.parse_vec3("tow_point", val, Rule::Finite)?;
+            v.record("tow_point", toml::Value::Array(p.iter().map(|x| toml::Value::Float(*x)).collect()));
             (Vec3::from(p), val.to_string())
         }
     };
@@ -386,6 +454,8 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
                     ))
                 }
             };
+            // The entries as written, which their sections then complete with their defaults.
+            m.record("phases", toml::Value::Array(list.clone()));
             let mut phases = Vec::with_capacity(list.len());
             for (k, item) in list.iter().enumerate() {
                 let toml::Value::Table(t) = item else {
@@ -397,6 +467,7 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
                     path: format!("{}.phases[{k}]", m.path),
                     table: Some(t),
                     known: Vec::new(),
+                    resolved: m.resolved,
                 };
                 let duration = ph.number("duration", 0.0, Rule::Positive)?;
                 if !t.contains_key("duration") {
@@ -427,7 +498,9 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
                     "type = \"table\" needs `path`, a CSV file with columns t,u,v,w,p,q,r or t,x,y,z,roll_deg,pitch_deg,yaw_deg",
                 ));
             }
-            MotionKind::Table { path: resolve(m.file, &path) }
+            let resolved = resolve(m.file, &path);
+            m.record_path("path", &resolved);
+            MotionKind::Table { path: resolved }
         }
     };
     m.finish()?;
@@ -473,6 +546,7 @@ fn read_phase_flow(ph: &mut Section) -> Result<Option<PhaseFlow>, ScenarioError>
                     format!("no such {}: {}", if key == "case" { "folder" } else { "file" }, resolved.display()),
                 ));
             }
+            fs.record_path(key, &resolved);
             fs.finish()?;
             Ok(Some(PhaseFlow { path: resolved, time: foam_time(&time), key }))
         }
@@ -561,7 +635,20 @@ fn read_flow(root: &mut Section) -> Result<FlowSpec, ScenarioError> {
         k if order >= k => return Err(f.error("lagrange_order", order, format!("must be below flow.lagrange_stations = {k}"))),
         k => Some((k, order)),
     };
+    let resolved = f.resolved;
     f.finish()?;
+    // The import keys are read (to check them) for every model, but only an imported field's
+    // own ones may be written back.
+    let foreign: &[&str] = match model {
+        FlowModel::Uniform | FlowModel::Suboff => &["time", "field", "frame", "length_scale", "velocity"],
+        FlowModel::Vtk | FlowModel::Csv => &["time"],
+        FlowModel::OpenFoam => &[],
+    };
+    if let Some(t) = table_at(&mut resolved.borrow_mut(), "flow") {
+        for k in foreign {
+            t.remove(*k);
+        }
+    }
     Ok(FlowSpec { model, propeller, propeller_diameter, thrust_deduction, propeller_rps_kt, grid_spacing, import, lagrange })
 }
 
@@ -639,6 +726,7 @@ fn read_import(f: &mut Section, model: FlowModel) -> Result<Option<ImportSpec>, 
         let what = if model == FlowModel::OpenFoam { "no such folder" } else { "no such file" };
         return Err(f.error(key, quoted(raw), format!("{what}: {}", resolved.display())));
     }
+    f.record_path(key, &resolved);
     Ok(Some(ImportSpec { path: resolved, time, field, frame, length_scale, velocity }))
 }
 
@@ -657,6 +745,13 @@ fn read_simulation(root: &mut Section) -> Result<SimulationSpec, ScenarioError> 
             None => return Err(s.error("time_step", v, "must be \"auto\" or a number of seconds > 0")),
         },
     };
+    s.record(
+        "time_step",
+        match time_step {
+            TimeStep::Auto => toml::Value::String("auto".into()),
+            TimeStep::Fixed(x) => toml::Value::Float(x),
+        },
+    );
     let (integrator, raw) = s.string("integrator", "implicit")?;
     one_of(&s, "integrator", &integrator, raw, &["rk4", "implicit"])?;
     let integrator = if integrator == "rk4" { IntegratorKind::Rk4 } else { IntegratorKind::Implicit };
@@ -686,6 +781,50 @@ mod tests {
             ScenarioError::Invalid { file, key, value, rule } => (file, key, value, rule),
             other => panic!("expected Invalid, got {other:?}"),
         }
+    }
+
+    /// The scenario read back from its resolved table, with what only the first reading has
+    /// (where it came from, the overrides, the table itself, the tow point's label as first
+    /// written) taken from the first.
+    fn reread(s: &Scenario) -> Scenario {
+        let text = s.resolved.to_string();
+        let mut again = Scenario::from_str_with(&text, "resolved.toml", &[]).unwrap_or_else(|e| panic!("{e}\n{text}"));
+        again.source = s.source.clone();
+        again.overrides = s.overrides.clone();
+        again.resolved = s.resolved.clone();
+        again.vehicle.tow_point_label = s.vehicle.tow_point_label.clone();
+        again
+    }
+
+    #[test]
+    fn the_resolved_scenario_reads_back_as_the_same_scenario() {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../scenarios");
+        let mut files: Vec<_> =
+            std::fs::read_dir(dir).unwrap().flatten().map(|e| e.path()).filter(|p| p.extension().is_some_and(|x| x == "toml")).collect();
+        files.sort();
+        assert!(files.len() >= 4);
+        let sets: &[&[&str]] = &[
+            &[],
+            &["cable.length=4", "simulation.time_step=0.002", "end_body.anchor=[1, 0, -20]"],
+            &["vehicle.motion.type=\"turn\"", "vehicle.motion.rudder_deg=8", "initial.shape=\"straight\""],
+            &[
+                "vehicle.motion.type=\"angle-of-attack\"",
+                "vehicle.motion.angle_of_attack_deg=5",
+                "vehicle.tow_point={ station = 0.5, angle_deg = 10 }",
+            ],
+            &["flow.propeller_rps=10", "flow.propeller_kt=0.2", "cable.drag_law=\"per-axis\""],
+        ];
+        for f in &files {
+            let text = std::fs::read_to_string(f).unwrap();
+            for set in sets {
+                let overrides: Vec<String> = set.iter().map(|s| s.to_string()).collect();
+                let Ok(s) = Scenario::from_str_with(&text, &f.display().to_string(), &overrides) else { continue };
+                assert_eq!(reread(&s), s, "{} with {set:?}", f.display());
+            }
+        }
+        let phases = "[vehicle]\nmodel = \"suboff-aff8\"\nspeed = 4.0\n[vehicle.motion]\ntype = \"phases\"\n[[vehicle.motion.phases]]\nduration = 5.0\n[[vehicle.motion.phases]]\nduration = 10.0\ntype = \"turn\"\nyaw_rate_deg_s = 5.0\n[flow]\nmodel = \"suboff\"\n";
+        let s = Scenario::from_str_with(phases, "phases.toml", &[]).unwrap();
+        assert_eq!(reread(&s), s);
     }
 
     #[test]
