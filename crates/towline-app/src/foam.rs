@@ -24,7 +24,14 @@ pub fn foam_error(e: FoamError) -> AppError {
 /// The case description of scenario `s`: the vehicle's body-frame state at t = 0, the water,
 /// and the propeller's thrust set as in the built-in model (T = R/(1 − t) with the built-in
 /// model's own resistance R, or ρ n² D⁴ K_T); `cells` target cells on `np` ranks.
-pub fn case_spec(s: &Scenario, cells: usize, np: usize, iterations: Option<usize>, cache: &FlowCache) -> Result<CaseSpec> {
+pub fn case_spec(
+    s: &Scenario,
+    cells: usize,
+    np: usize,
+    iterations: Option<usize>,
+    mpirun: Option<&str>,
+    cache: &FlowCache,
+) -> Result<CaseSpec> {
     let vehicle = match s.vehicle.model {
         VehicleModel::SuboffAff1 | VehicleModel::SuboffAff8 => s.vehicle.model,
         VehicleModel::None => {
@@ -60,6 +67,7 @@ pub fn case_spec(s: &Scenario, cells: usize, np: usize, iterations: Option<usize
         cells,
         ranks: np.max(1),
         controls,
+        mpirun: mpirun.map(str::to_string),
         ..CaseSpec::default()
     };
     spec.validate().map_err(|e| AppError::Input(format!("{}: {e}", s.origin("vehicle"))))?;

@@ -69,6 +69,7 @@ fn main() {
                 }
                 Progress::Solver(_) => {}
             })),
+            launcher: None,
         };
         match run_case(&dir, opts) {
             Ok(r) => {

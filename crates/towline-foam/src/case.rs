@@ -193,12 +193,23 @@ pub fn write_case_into(dir: &Path, spec: &CaseSpec, force: bool) -> Result<CaseI
     for (name, text) in fields::initial_fields(&design) {
         put(&format!("0.orig/{name}"), text);
     }
+    let launcher = if spec.ranks > 1 { Some(crate::launcher::Launcher::choose(spec.mpirun.as_deref())?) } else { None };
+    let steps = crate::steps::plan(&Manifest::of(&design).step_inputs(), spec.ranks, launcher.as_ref());
+    put("Allrun", crate::writers::scripts::allrun(&steps));
+    put("Allclean", crate::writers::scripts::allclean());
+    let foam_file = format!("{}.foam", dir.file_name().and_then(|n| n.to_str()).filter(|n| !n.is_empty()).unwrap_or("case"));
+    put(&foam_file, String::new());
     let mut manifest = Manifest::of(&design);
     files.push((PathBuf::from(format!("constant/triSurface/{}", snappy::STL)), mesh.to_binary_stl(&header)));
     manifest.files = files.iter().map(|(p, _)| p.to_string_lossy().into_owned()).collect();
     prepare_dir(dir, &files.iter().map(|(p, _)| p.clone()).collect::<Vec<_>>(), force)?;
     for (rel, bytes) in &files {
         write_atomic(&dir.join(rel), bytes)?;
+    }
+    for script in ["Allrun", "Allclean"] {
+        use std::os::unix::fs::PermissionsExt;
+        let path = dir.join(script);
+        std::fs::set_permissions(&path, std::fs::Permissions::from_mode(0o755)).map_err(|e| FoamError::io(&path, e))?;
     }
     // The manifest last: its presence marks a complete case.
     write_atomic(&dir.join(manifest::FILE), manifest.to_json().as_bytes())?;
@@ -248,13 +259,27 @@ mod tests {
         spec.controls.iterations = 120;
         let info = write_case(&dir, &spec).unwrap();
         assert_eq!((info.solver, info.velocity_field), ("simpleFoam", "U"));
-        // Every text file parses (balanced braces and parentheses, terminated entries).
+        // Every OpenFOAM dictionary parses (balanced braces and parentheses, terminated
+        // entries); the shell scripts are checked in writers::scripts.
         for f in &info.files {
-            if f.extension().is_none() || f.starts_with("system") || f.starts_with("constant") && !f.starts_with("constant/triSurface") {
+            let script = ["Allrun", "Allclean"].iter().any(|s| f == Path::new(s));
+            if !script
+                && (f.extension().is_none()
+                    || f.starts_with("system")
+                    || f.starts_with("constant") && !f.starts_with("constant/triSurface"))
+            {
                 read(&dir, f.to_str().unwrap());
             }
         }
         let m = &info.manifest;
+        // Allrun, Allclean (executable) and the ParaView file are written and listed.
+        let paraview = format!("{}.foam", dir.file_name().unwrap().to_str().unwrap());
+        for f in ["Allrun", "Allclean", paraview.as_str()] {
+            assert!(dir.join(f).is_file() && m.files.iter().any(|listed| listed == f), "{f}");
+        }
+        use std::os::unix::fs::PermissionsExt;
+        assert_eq!(std::fs::metadata(dir.join("Allrun")).unwrap().permissions().mode() & 0o111, 0o111);
+        assert!(std::fs::read_to_string(dir.join("Allrun")).unwrap().contains("step simpleFoam simpleFoam"));
 
         let b = read(&dir, "system/blockMeshDict");
         let blocks = b.tokens("blocks").unwrap().join(" ");

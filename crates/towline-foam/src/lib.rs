@@ -19,6 +19,7 @@ pub mod dict;
 pub mod disk;
 pub mod domain;
 pub mod error;
+pub mod launcher;
 pub mod layout;
 pub mod log_parser;
 pub mod manifest;

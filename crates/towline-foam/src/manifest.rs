@@ -302,7 +302,11 @@ impl Manifest {
             steps: Vec::new(),
             files: Vec::new(),
         };
-        m.steps = crate::steps::plan(&m.step_inputs(), s.ranks).iter().map(|st| (st.name.clone(), st.command_line())).collect();
+        let launcher = (s.ranks > 1).then(|| crate::launcher::Launcher::choose(s.mpirun.as_deref()).ok()).flatten();
+        m.steps = crate::steps::plan(&m.step_inputs(), s.ranks, launcher.as_ref())
+            .iter()
+            .map(|st| (st.name.clone(), st.command_line()))
+            .collect();
         m
     }
 

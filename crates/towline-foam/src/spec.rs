@@ -128,6 +128,9 @@ pub struct CaseSpec {
     pub ranks: usize,
     /// Number of prism layers on the vehicle. Default 3.
     pub layers: usize,
+    /// The MPI launcher `Allrun` starts the solver with on `ranks` > 1 (`--mpirun CMD`;
+    /// [`crate::launcher`]); `None`: `TOWLINE_MPIRUN`, else `mpirun`.
+    pub mpirun: Option<String>,
 }
 
 impl Default for CaseSpec {
@@ -145,6 +148,7 @@ impl Default for CaseSpec {
             controls: SolverControls::default(),
             ranks: 1,
             layers: 3,
+            mpirun: None,
         }
     }
 }

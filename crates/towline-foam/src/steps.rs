@@ -9,12 +9,14 @@
 //! 7. `potentialFoam -writephi -pName pPotential` — potential-flow initial U (not for SRF,
 //!    see [`crate::design::Solver`]; `pPotential` in [`crate::writers::fields`]);
 //! 8. `decomposePar -force` — only with more than one rank;
-//! 9. the solver: `simpleFoam` / `SRFSimpleFoam`, or
-//!    `mpirun --allow-run-as-root -np N <solver> -parallel` (plus `--oversubscribe` when N
-//!    exceeds the machine's cores);
+//! 9. the solver: `simpleFoam` / `SRFSimpleFoam`, or on N ranks the launcher's command
+//!    ([`crate::launcher`]: `mpirun -np N <solver> -parallel`, with Open MPI's
+//!    `--allow-run-as-root` and `--oversubscribe` only where needed, or `srun -n N …`);
 //! 10. `reconstructPar -latestTime` — only with more than one rank;
 //! 11. `writeCellCentres` — `postProcess -func writeCellCentres -latestTime` (cell centres
 //!     `C` next to the final fields, for importers).
+
+use crate::launcher::Launcher;
 
 /// What a step does.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -70,8 +72,9 @@ pub struct StepInputs<'a> {
     pub potential_init: bool,
 }
 
-/// The steps of a case on `np` ranks (module docs).
-pub fn plan(m: &StepInputs, np: usize) -> Vec<Step> {
+/// The steps of a case on `np` ranks (module docs), the solver started by `launcher` when `np`
+/// is above 1 (`None`: a plain `mpirun -np N`).
+pub fn plan(m: &StepInputs, np: usize, launcher: Option<&Launcher>) -> Vec<Step> {
     let np = np.max(1);
     let mut out = vec![
         Step::command("blockMesh", "blockMesh", &[]),
@@ -89,14 +92,11 @@ pub fn plan(m: &StepInputs, np: usize) -> Vec<Step> {
     let solver = m.solver;
     if np > 1 {
         out.push(Step::command("decomposePar", "decomposePar", &["-force"]));
-        let n = np.to_string();
         let cores = std::thread::available_parallelism().map_or(1, |c| c.get());
-        let mut args = vec!["--allow-run-as-root", "-np", &n];
-        if np > cores {
-            args.push("--oversubscribe");
-        }
-        args.extend([solver, "-parallel"]);
-        let mut s = Step::command(solver, "mpirun", &args);
+        let plain = Launcher::Other { words: vec!["mpirun".into()] };
+        let words = launcher.unwrap_or(&plain).command(np, solver, cores);
+        let args: Vec<&str> = words[1..].iter().map(String::as_str).collect();
+        let mut s = Step::command(solver, &words[0], &args);
         s.solver = true;
         out.push(s);
         out.push(Step::command("reconstructPar", "reconstructPar", &["-latestTime"]));

@@ -30,6 +30,7 @@ fn tiny_aff8_case_runs_and_gives_plausible_forces_and_wake() {
                 iterations.push((s.iteration, s.force));
             }
         })),
+        launcher: None,
     };
     let report = run_case(&dir, opts).unwrap();
     let wall = started.elapsed().as_secs_f64();

@@ -55,7 +55,7 @@ fn broken_openfoam_cases() {
     std::fs::remove_file(&boundary).unwrap();
     has(&foam_err(case, "latest"), &["boundary", "cannot read"]);
     std::fs::write(case.join("constant/polyMesh/boundary.gz"), b"x").unwrap();
-    has(&foam_err(case, "latest"), &["boundary.gz", "gunzip"]);
+    has(&foam_err(case, "latest"), &["boundary.gz", "not a readable gzip file"]);
     std::fs::remove_file(case.join("constant/polyMesh/boundary.gz")).unwrap();
     std::fs::write(&boundary, &b).unwrap();
 

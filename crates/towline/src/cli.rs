@@ -37,6 +37,13 @@ pub enum Command {
     /// Sample, export or integrate the scenario's flow field.
     #[command(subcommand)]
     Flow(FlowCommand),
+    /// Print the shell completion script for SHELL (bash, zsh, fish, elvish, powershell).
+    Completions {
+        /// The shell.
+        shell: clap_complete::Shell,
+    },
+    /// Print the man page (roff), e.g. `towline man > towline.1`.
+    Man,
     /// OpenFOAM, the high-fidelity flow engine: write a SUBOFF case for a scenario, run it.
     #[command(subcommand)]
     Foam(FoamCommand),
@@ -70,6 +77,11 @@ pub struct FoamCaseArgs {
     /// Solver iterations (default: the case's 500, ended earlier by the residual controls).
     #[arg(long)]
     pub iterations: Option<usize>,
+    /// The MPI launcher for more than one rank: "mpirun" (Open MPI's flags added only when
+    /// needed), "srun", or any command with {np} for the rank count; default TOWLINE_MPIRUN,
+    /// else mpirun (docs/openfoam.md "MPI").
+    #[arg(long, value_name = "CMD")]
+    pub mpirun: Option<String>,
     /// Override a scenario key, e.g. --set vehicle.speed=3.05.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
@@ -90,6 +102,11 @@ pub struct FoamRunArgs {
     /// Start again from blockMesh instead of resuming after the last finished step.
     #[arg(long)]
     pub fresh: bool,
+    /// The MPI launcher for more than one rank: "mpirun" (Open MPI's flags added only when
+    /// needed), "srun", or any command with {np} for the rank count; default TOWLINE_MPIRUN,
+    /// else mpirun (docs/openfoam.md "MPI").
+    #[arg(long, value_name = "CMD")]
+    pub mpirun: Option<String>,
     /// No progress display.
     #[arg(long)]
     pub quiet: bool,
@@ -173,6 +190,9 @@ pub struct FlowExportArgs {
     /// Grid spacing, m.
     #[arg(long, default_value_t = 0.05)]
     pub spacing: f64,
+    /// Write the arrays as text instead of zlib-compressed binary.
+    #[arg(long)]
+    pub ascii: bool,
     /// Override a scenario key.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,

@@ -10,7 +10,7 @@ use towline_app::flow_lines::{lines_csv, lines_plot, sample_lines, LineSet};
 use towline_app::flow_query::{export_grid, forces as flow_forces, outside_warning, read_points, sample_grid, RelativeFlow};
 use towline_io::output::{
     towline_flow_lines, towline_flow_lines_plot, towline_flow_sample, towline_vtk_xml, write_vti, write_vtu, GridData, OutputFile,
-    FLOW_LINES_PLOT_MARK, FLOW_SAMPLE_HEADER,
+    VtkEncoding, FLOW_LINES_PLOT_MARK, FLOW_SAMPLE_HEADER,
 };
 
 /// Runs a `flow` subcommand.
@@ -99,7 +99,8 @@ fn export(a: &FlowExportArgs) -> Result<(), Failure> {
     let vorticity = grid.vorticity(&velocity);
     let cp: Vec<f64> = velocity.iter().map(|u| flow.cp(u)).collect();
     let data = GridData { velocity: &velocity, vorticity: &vorticity, cp: &cp, inside: &inside };
-    let written = if ext == "vti" { write_vti(out.writer(), &grid, &data) } else { write_vtu(out.writer(), &grid, &data) };
+    let enc = if a.ascii { VtkEncoding::Ascii } else { VtkEncoding::Zlib };
+    let written = if ext == "vti" { write_vti(out.writer(), &grid, &data, enc) } else { write_vtu(out.writer(), &grid, &data, enc) };
     written.map_err(|e| Failure::RunFailed(format!("cannot write {}: {e}", a.out.display())))?;
     out.commit().map_err(output_failure)?;
     println!("{}: {} × {} × {} points at {} m spacing", a.out.display(), grid.nx, grid.ny, grid.nz, grid.h);

@@ -26,7 +26,8 @@ fn write(a: &FoamCaseArgs) -> Result<(), Failure> {
     let s = crate::outputs::load_scenario(a.scenario.as_deref(), &a.set)?;
     // The folder is checked before the propeller's thrust is computed (a flow-model run).
     towline_foam::check_case_dir(&a.out, a.force).map_err(failure)?;
-    let spec = case_spec(&s, a.cells, a.np, a.iterations, &crate::outputs::flow_cache()).map_err(crate::outputs::failure)?;
+    let spec =
+        case_spec(&s, a.cells, a.np, a.iterations, a.mpirun.as_deref(), &crate::outputs::flow_cache()).map_err(crate::outputs::failure)?;
     let info = towline_foam::write_case_into(&a.out, &spec, a.force).map_err(failure)?;
     println!(
         "{}: OpenFOAM case for {} at {:.3} m/s written to {} ({}, about {} cells{}); next: towline foam run {}{}",
@@ -71,7 +72,9 @@ fn solve(a: &FoamRunArgs) -> Result<(), Failure> {
             sp.force.map_or("-".into(), |f| format!("[{:.1}, {:.1}, {:.1}] N", f.x, f.y, f.z)),
         )),
     };
-    let report = towline_foam::run_case(&a.dir, RunOptions { np: a.np.max(1), resume: !a.fresh, progress: Some(Box::new(progress)) });
+    let launcher = if a.np > 1 { Some(towline_foam::launcher::Launcher::choose(a.mpirun.as_deref()).map_err(failure)?) } else { None };
+    let report =
+        towline_foam::run_case(&a.dir, RunOptions { np: a.np.max(1), resume: !a.fresh, progress: Some(Box::new(progress)), launcher });
     bar.finish_and_clear();
     let report = report.map_err(failure)?;
     let f = report.forces;

@@ -5,6 +5,7 @@
 //! unfinished outputs removed).
 
 mod cli;
+mod completions;
 mod flow;
 mod foam;
 mod geometry;
@@ -51,6 +52,8 @@ fn main() -> ExitCode {
         cli::Command::Geometry(g) => geometry::run(&g),
         cli::Command::Flow(f) => flow::run(&f),
         cli::Command::Foam(f) => foam::run(&f),
+        cli::Command::Completions { shell } => completions::completions(shell),
+        cli::Command::Man => completions::man(),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -12,6 +12,7 @@ pub mod markers;
 pub mod progress;
 
 use crate::error::{FoamError, Result};
+use crate::launcher::Launcher;
 use crate::layout::is_time_dir;
 use crate::log_parser::{parse_check_mesh, MeshStats, SolverLog};
 use crate::manifest::Manifest;
@@ -38,11 +39,14 @@ pub struct RunOptions<'a> {
     pub resume: bool,
     /// Called with every [`Progress`] event.
     pub progress: Option<ProgressFn<'a>>,
+    /// How the solver's ranks are started when `np` > 1; `None`: [`Launcher::choose`] with no
+    /// command (`TOWLINE_MPIRUN`, else `mpirun`).
+    pub launcher: Option<Launcher>,
 }
 
 impl Default for RunOptions<'_> {
     fn default() -> Self {
-        Self { np: 1, resume: false, progress: None }
+        Self { np: 1, resume: false, progress: None, launcher: None }
     }
 }
 
@@ -52,6 +56,7 @@ impl std::fmt::Debug for RunOptions<'_> {
             .field("np", &self.np)
             .field("resume", &self.resume)
             .field("progress", &self.progress.is_some())
+            .field("launcher", &self.launcher)
             .finish()
     }
 }
@@ -144,7 +149,12 @@ fn copy_initial(dir: &Path) -> Result<()> {
 pub fn run_case_with(dir: &Path, mut opts: RunOptions<'_>, runner: &mut dyn CommandRunner) -> Result<RunReport> {
     let manifest = Manifest::read(dir)?;
     let np = opts.np.max(1);
-    let steps = plan(&manifest.step_inputs(), np);
+    let launcher = match (opts.launcher.take(), np) {
+        (Some(l), _) => Some(l),
+        (None, 1) => None,
+        (None, _) => Some(Launcher::choose(None)?),
+    };
+    let steps = plan(&manifest.step_inputs(), np, launcher.as_ref());
 
     let mut programs: Vec<&str> = Vec::new();
     for s in &steps {
@@ -313,7 +323,7 @@ mod tests {
         let dir = case("all", true);
         let mut events = Vec::new();
         let mut fake = FakeRunner::default();
-        let opts = RunOptions { np: 1, resume: false, progress: Some(Box::new(|p: &Progress| events.push(p.clone()))) };
+        let opts = RunOptions { np: 1, resume: false, progress: Some(Box::new(|p: &Progress| events.push(p.clone()))), launcher: None };
         let report = run_case_with(&dir, opts, &mut fake).unwrap();
         assert_eq!(
             programs(&fake),
@@ -400,7 +410,8 @@ mod tests {
     fn parallel_runs_decompose_use_mpirun_and_reconstruct() {
         let dir = case("parallel", false);
         let mut fake = FakeRunner::default();
-        run_case_with(&dir, RunOptions { np: 2, ..RunOptions::default() }, &mut fake).unwrap();
+        let open_mpi_as_root = Launcher::classify(vec!["mpirun".into()], "mpirun", || true, true);
+        run_case_with(&dir, RunOptions { np: 2, launcher: Some(open_mpi_as_root), ..RunOptions::default() }, &mut fake).unwrap();
         let p = programs(&fake);
         assert_eq!(p[4..], ["potentialFoam", "decomposePar", "mpirun", "reconstructPar", "postProcess"]);
         assert_eq!(fake.calls[6], ["mpirun", "--allow-run-as-root", "-np", "2", "simpleFoam", "-parallel"]);

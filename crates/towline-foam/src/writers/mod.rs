@@ -10,6 +10,7 @@ pub mod functions;
 pub mod fv_options;
 pub mod properties;
 pub mod schemes;
+pub mod scripts;
 pub mod snappy;
 pub mod solution;
 pub mod topo_set;

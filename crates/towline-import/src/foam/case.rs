@@ -90,7 +90,7 @@ fn processor_dirs(case: &Path) -> Result<Vec<(usize, PathBuf)>> {
 
 fn mesh_dir(root: &Path, time: &str) -> PathBuf {
     let moving = root.join(time).join("polyMesh");
-    if moving.join("faces").exists() {
+    if super::polymesh::file_exists(&moving.join("faces")) {
         moving
     } else {
         root.join("constant").join("polyMesh")
@@ -122,10 +122,11 @@ pub fn read_case(case: &Path, sel: &TimeSelection, field: &str) -> Result<Loaded
         return Err(ImportError::io(case, std::io::Error::new(std::io::ErrorKind::NotFound, "not a case directory")));
     }
     let times = time_directories(case)?;
-    let with_field: Vec<(f64, String)> = times.iter().filter(|t| case.join(&t.1).join(field).is_file()).cloned().collect();
+    let with_field: Vec<(f64, String)> =
+        times.iter().filter(|t| super::polymesh::file_exists(&case.join(&t.1).join(field))).cloned().collect();
     let procs = processor_dirs(case)?;
     let ptimes: Vec<(f64, String)> = match procs.first() {
-        Some((_, p0)) => time_directories(p0)?.into_iter().filter(|t| p0.join(&t.1).join(field).is_file()).collect(),
+        Some((_, p0)) => time_directories(p0)?.into_iter().filter(|t| super::polymesh::file_exists(&p0.join(&t.1).join(field))).collect(),
         None => Vec::new(),
     };
     // Reconstructed unless only the processors hold the chosen time (for `latest`: unless a

@@ -42,21 +42,32 @@ pub struct FoamMesh {
     pub dir: PathBuf,
 }
 
-/// Reads a whole file, with an error that names it (and says to gunzip a `.gz` twin).
+/// `path` with `.gz` appended: where OpenFOAM writes a file under `writeCompression on`.
+pub fn gz_twin(path: &Path) -> PathBuf {
+    PathBuf::from(format!("{}.gz", path.display()))
+}
+
+/// Whether the file at `path` exists, plain or gzipped.
+pub fn file_exists(path: &Path) -> bool {
+    path.is_file() || gz_twin(path).is_file()
+}
+
+/// Reads a whole file, or its gzipped twin `path.gz` (`writeCompression on`), with an error that
+/// names the file read.
 pub fn read_bytes(path: &Path) -> Result<Vec<u8>> {
     match std::fs::read(path) {
         Ok(b) => Ok(b),
         Err(e) => {
-            let gz = PathBuf::from(format!("{}.gz", path.display()));
-            if gz.exists() {
-                Err(ImportError::unsupported(
-                    &gz,
-                    Location::File,
-                    "gzipped OpenFOAM files are not read; gunzip them (or set writeCompression off)",
-                ))
-            } else {
-                Err(ImportError::io(path, e))
+            let gz = gz_twin(path);
+            if !gz.is_file() {
+                return Err(ImportError::io(path, e));
             }
+            let packed = std::fs::read(&gz).map_err(|e| ImportError::io(&gz, e))?;
+            let mut out = Vec::new();
+            std::io::Read::read_to_end(&mut flate2::read::GzDecoder::new(&packed[..]), &mut out).map_err(|e| {
+                ImportError::unsupported(&gz, Location::File, format!("not a readable gzip file ({e}); gunzip it by hand to see why"))
+            })?;
+            Ok(out)
         }
     }
 }

@@ -15,7 +15,7 @@ pub mod temporary;
 mod tension_range;
 mod vtk;
 
-pub use flow_vtk::{write_vti, write_vtu, Grid, GridData};
+pub use flow_vtk::{write_vti, write_vtu, Grid, GridData, VtkEncoding};
 pub use marker::{Marker, ResultState, MARKER};
 pub use output_file::{
     towline_flow_lines, towline_flow_lines_plot, towline_flow_sample, towline_stl, towline_vtk_xml, write_atomic, OutputFile, Signature,
