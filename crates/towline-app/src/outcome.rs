@@ -19,6 +19,9 @@ pub const RUN_ENTRIES: &[&str] = &[
     "tension_range.svg",
     "cable.pvd",
     "cable",
+    "cable_body.pvd",
+    "cable_body",
+    "vehicle.vtp",
 ];
 
 /// What a run produced.
@@ -91,6 +94,13 @@ impl Outcome {
         if scenario.simulation.vtk {
             for (name, contents) in output::write_pvd_series(&self.frames) {
                 put(&name, &contents)?;
+            }
+            // In the body frame too, with the vehicle that stands still in it.
+            if let Some(mesh) = scenario.vehicle.model.mesh(&towline_vehicle::geometry::suboff::triangulate::Resolution::around(48)) {
+                for (name, contents) in output::write_pvd_series_in(&self.frames, output::SeriesFrame::Body) {
+                    put(&name, &contents)?;
+                }
+                put("vehicle.vtp", &output::vehicle_vtp(&mesh))?;
             }
         }
         let title = format!("{} at t = {:.2} s{}", scenario.name, last.time, if self.summary.partial { " (partial)" } else { "" });

@@ -429,6 +429,74 @@ pub struct EarlierRun {
 /// Finished runs of earlier studies by id.
 pub type Earlier = BTreeMap<String, EarlierRun>;
 
+/// The share of a study one process runs, as one task of a job array (docs/study.md "On a
+/// cluster"): every `count`-th run of the plan from the `index`-th (1-based).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// Which share, 1 … `count`.
+    pub index: usize,
+    /// How many shares.
+    pub count: usize,
+}
+
+impl Shard {
+    /// Reads `K/N` (1 ≤ K ≤ N), as `--shard` takes it.
+    pub fn parse(text: &str) -> Result<Self> {
+        let bad = |rule: &str| AppError::Input(format!("--shard {text}: {rule}"));
+        let (k, n) = text.split_once('/').ok_or_else(|| bad("must be K/N, e.g. 3/8 (the 3rd of 8 shares)"))?;
+        let (index, count) = match (k.trim().parse::<usize>(), n.trim().parse::<usize>()) {
+            (Ok(k), Ok(n)) => (k, n),
+            _ => return Err(bad("K and N must be whole numbers, e.g. 3/8")),
+        };
+        if count == 0 || index == 0 || index > count {
+            return Err(bad("needs 1 <= K <= N"));
+        }
+        Ok(Self { index, count })
+    }
+
+    /// This share's runs, in plan order.
+    pub fn select(&self, runs: Vec<StudyRun>) -> Vec<StudyRun> {
+        runs.into_iter().enumerate().filter(|(i, _)| i % self.count == self.index - 1).map(|(_, r)| r).collect()
+    }
+}
+
+/// `behind_sail` (the plots of the conditions this process built) with the plots of earlier
+/// studies in `dirs` (the folder resumed, the shards collected) for the conditions it did not
+/// build, so that a resumed or collected study keeps them.
+pub fn with_earlier_behind_sail(mut behind_sail: Vec<(String, String)>, dirs: &[PathBuf]) -> Vec<(String, String)> {
+    for d in dirs {
+        let Ok(entries) = std::fs::read_dir(d.join("plots")) else { continue };
+        let mut found: Vec<(String, String)> = entries
+            .flatten()
+            .filter_map(|e| {
+                let name = e.file_name().to_string_lossy().into_owned();
+                let condition = name.strip_prefix("behind-sail-")?.strip_suffix(".svg")?.to_string();
+                Some((condition, std::fs::read_to_string(e.path()).ok()?))
+            })
+            .collect();
+        found.sort();
+        for (condition, svg) in found {
+            if !behind_sail.iter().any(|(n, _)| slug(n) == condition) {
+                behind_sail.push((condition, svg));
+            }
+        }
+    }
+    behind_sail
+}
+
+/// The finished runs of the shards' folders `dirs` (`--collect`), to be taken over into one
+/// study; a folder that does not exist is bad input.
+pub fn finished_in_shards(dirs: &[PathBuf]) -> Result<Earlier> {
+    let mut out = BTreeMap::new();
+    for d in dirs {
+        if !d.is_dir() {
+            return Err(AppError::Input(format!("--collect {}: no such folder (give the --out folders of the shards)", d.display())));
+        }
+        out.extend(finished_runs(d));
+    }
+    Ok(out)
+}
+
 /// The runs of an earlier study in `dir`, and in its `.partial` sibling (a study with a failed
 /// run), that finished (`runs/*/study-run.json` without an error), keyed by id; used to skip
 /// them. The complete folder's win.

@@ -4,7 +4,10 @@
 //! only what is new; bad study files are refused naming the file, key, value and rule.
 
 use std::path::PathBuf;
-use towline_app::study::{commit, finished_runs, plan, read_study, run_study, Source, StudySpec, Variant, STUDY_ENTRIES};
+use towline_app::study::{
+    commit, finished_in_shards, finished_runs, plan, read_study, run_study, with_earlier_behind_sail, Shard, Source, StudySpec, Variant,
+    STUDY_ENTRIES,
+};
 use towline_app::FlowCache;
 use towline_io::output::ResultsDir;
 
@@ -115,5 +118,48 @@ fn runs_share_one_field_a_failure_stays_in_its_row_and_a_second_study_runs_only_
     let table = std::fs::read_to_string(out.join("study.csv")).unwrap();
     assert_eq!(table.lines().count(), 7);
     assert!(out.join("runs/6m-straight-paper-4/summary.json").exists());
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn shards_run_disjoint_shares_and_collecting_them_runs_nothing_again() {
+    let dir = scratch("shards");
+    let cache = FlowCache::new();
+    let s = spec(&["paper-4", "paper-8", "paper-12"]);
+    let all = plan(&s, &[], &[]).unwrap();
+    assert_eq!(all.len(), 6);
+    assert!(Shard::parse("0/2").is_err() && Shard::parse("3/2").is_err() && Shard::parse("1-2").is_err());
+    let mut seen = Vec::new();
+    let mut folders = Vec::new();
+    for k in 1..=4 {
+        let shard = Shard::parse(&format!("{k}/4")).unwrap();
+        let runs = shard.select(plan(&s, &[], &[]).unwrap());
+        seen.extend(runs.iter().map(|r| r.id.clone()));
+        let out = dir.join(format!("shard-{k}"));
+        let done = run_study(runs, &cache, 1, None, &finished_runs(&out), &|_, _| {}).unwrap();
+        commit(&s, &done.runs, &done.behind_sail, ResultsDir::prepare(&out, "study", STUDY_ENTRIES, false).unwrap()).unwrap();
+        folders.push(out);
+    }
+    // Every run in exactly one shard (the 4th of 4 has 1 of the 6).
+    seen.sort();
+    let mut ids: Vec<String> = all.iter().map(|r| r.id.clone()).collect();
+    ids.sort();
+    assert_eq!(seen, ids);
+    // Collecting: everything is taken over, nothing runs again, and the table has every run.
+    let earlier = finished_in_shards(&folders).unwrap();
+    assert_eq!(earlier.len(), 6);
+    let done = run_study(plan(&s, &[], &[]).unwrap(), &cache, 1, None, &earlier, &|_, _| {}).unwrap();
+    assert!(done.runs.iter().all(|d| matches!(d.source, Source::Earlier(_))));
+    // No field was built here, so the plot behind the sail comes from the shards.
+    assert!(done.behind_sail.is_empty());
+    let behind_sail = with_earlier_behind_sail(done.behind_sail, &folders);
+    assert_eq!(behind_sail.iter().map(|b| b.0.as_str()).collect::<Vec<_>>(), ["straight"]);
+    let out = dir.join("all");
+    commit(&s, &done.runs, &behind_sail, ResultsDir::prepare(&out, "study", STUDY_ENTRIES, false).unwrap()).unwrap();
+    assert!(out.join("plots/behind-sail-straight.svg").exists());
+    let table = std::fs::read_to_string(out.join("study.csv")).unwrap();
+    assert_eq!(table.lines().count(), 7);
+    assert!(out.join("runs/6m-straight-paper-12/summary.json").exists());
+    assert!(finished_in_shards(&[dir.join("nowhere")]).unwrap_err().to_string().contains("--collect"));
     let _ = std::fs::remove_dir_all(&dir);
 }

@@ -273,6 +273,14 @@ pub struct StudyArgs {
     /// Override a scenario key for every run.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
+    /// Run only every N-th run from the K-th (K/N, e.g. 3/8): one task of a job array
+    /// (docs/study.md "On a cluster"); each shard writes its own --out folder.
+    #[arg(long, value_name = "K/N")]
+    pub shard: Option<String>,
+    /// Merge the shards' --out folders into this study: their finished runs are taken over,
+    /// and any run in none of them is run here.
+    #[arg(long, value_name = "DIR", num_args = 1..)]
+    pub collect: Vec<PathBuf>,
     /// Print only the final line.
     #[arg(long)]
     pub quiet: bool,

@@ -6,8 +6,12 @@ use crate::cli::StudyArgs;
 use crate::outputs::{failure, flow_cache, say_notes};
 use crate::progress::Progress;
 use crate::Failure;
+use std::path::PathBuf;
 use std::time::Instant;
-use towline_app::study::{commit, finished_runs, paper_study, plan, read_study, run_study, Source, StudyDone, STUDY_ENTRIES};
+use towline_app::study::{
+    commit, finished_in_shards, finished_runs, paper_study, plan, read_study, run_study, with_earlier_behind_sail, Shard, Source,
+    StudyDone, STUDY_ENTRIES,
+};
 use towline_app::AppError;
 use towline_io::output::ResultsDir;
 
@@ -35,12 +39,18 @@ pub fn run(args: &StudyArgs) -> Result<(), Failure> {
     }
     // Every run's scenario is read, and checked, before anything runs or is written.
     let runs = plan(&spec, &args.set, &vary).map_err(failure)?;
+    let runs = match &args.shard {
+        Some(s) => Shard::parse(s).map_err(failure)?.select(runs),
+        None => runs,
+    };
+    let from_shards = finished_in_shards(&args.collect).map_err(failure)?;
     if let Some(first) = runs.first() {
         say_notes(&towline_app::scenario_notes(&first.scenario));
     }
     let staged = ResultsDir::prepare(&args.out, "study", STUDY_ENTRIES, args.force).map_err(|e| failure(e.into()))?;
     say_notes(staged.notes());
-    let earlier = finished_runs(&args.out);
+    let mut earlier = finished_runs(&args.out);
+    earlier.extend(from_shards);
     let planned = Instant::now();
     let cache = flow_cache();
     let total = runs.len();
@@ -48,6 +58,8 @@ pub fn run(args: &StudyArgs) -> Result<(), Failure> {
     let threads = args.jobs.unwrap_or(0);
     let StudyDone { runs: done, behind_sail, fields_s, runs_s } =
         run_study(runs, &cache, threads, spec.scenario.as_deref(), &earlier, &|_, _| bar.advance(1)).map_err(failure)?;
+    let earlier_dirs: Vec<PathBuf> = std::iter::once(args.out.clone()).chain(args.collect.iter().cloned()).collect();
+    let behind_sail = with_earlier_behind_sail(behind_sail, &earlier_dirs);
     bar.finish();
     let ran = planned.elapsed().as_secs_f64();
     let writing = Instant::now();

@@ -27,7 +27,7 @@ pub use study_plot::{regime_colour, region_map_svg, RegionPoint};
 pub use summary::{EnergySummary, RegimeEvidenceSummary, RunError, Summary};
 pub use tables::{write_final_shape, write_timeseries, TimeseriesRow};
 pub use tension_range::{TensionRange, TensionStats};
-pub use vtk::write_pvd_series;
+pub use vtk::{vehicle_vtp, write_pvd_series, write_pvd_series_in, SeriesFrame};
 
 use towline_core::Vec3;
 
