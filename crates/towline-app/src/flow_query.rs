@@ -16,22 +16,30 @@ use towline_flow::vehicle_flow::DisturbanceTrack;
 use towline_import::ImportedField;
 use towline_io::scenario::{FlowModel, Scenario};
 
-/// The flow relative to the body and whether each point is inside the vehicle, at every point of
-/// `grid` (x fastest), sampled in parallel on rayon's threads one x row at a time; `progress`
-/// is called with the number of points of each finished row.
-pub fn sample_grid(flow: &RelativeFlow, grid: &towline_io::output::Grid, progress: &(dyn Fn(u64) + Sync)) -> (Vec<Vec3>, Vec<bool>) {
+/// The flow relative to the body, its pressure coefficient ([`RelativeFlow::pressure_coefficient`])
+/// and whether each point is inside the vehicle, at every point of `grid` (x fastest), sampled in
+/// parallel on rayon's threads one x row at a time; `progress` is called with the number of
+/// points of each finished row.
+pub fn sample_grid(
+    flow: &RelativeFlow,
+    grid: &towline_io::output::Grid,
+    progress: &(dyn Fn(u64) + Sync),
+) -> (Vec<Vec3>, Vec<f64>, Vec<bool>) {
     use rayon::prelude::*;
     let mut velocity = vec![Vec3::zeros(); grid.len()];
+    let mut cp = vec![0.0; grid.len()];
     let mut inside = vec![false; grid.len()];
     let nx = grid.nx.max(1);
-    velocity.par_chunks_mut(nx).zip(inside.par_chunks_mut(nx)).enumerate().for_each(|(row, (u, ins))| {
+    velocity.par_chunks_mut(nx).zip(cp.par_chunks_mut(nx)).zip(inside.par_chunks_mut(nx)).enumerate().for_each(|(row, ((u, c), ins))| {
         let (j, k) = (row % grid.ny, row / grid.ny);
-        for (i, (ui, inside_i)) in u.iter_mut().zip(ins.iter_mut()).enumerate() {
-            (*ui, *inside_i) = flow.at(&grid.point(i, j, k));
+        for (i, ((ui, ci), inside_i)) in u.iter_mut().zip(c.iter_mut()).zip(ins.iter_mut()).enumerate() {
+            let p = grid.point(i, j, k);
+            (*ui, *inside_i) = flow.at(&p);
+            *ci = flow.pressure_coefficient(&p, ui);
         }
         progress(u.len() as u64);
     });
-    (velocity, inside)
+    (velocity, cp, inside)
 }
 
 /// The most grid points `flow export` samples (about 0.6 GB of VTK text at 5·10⁶).
@@ -47,6 +55,8 @@ pub struct RelativeFlow {
     pub speed: f64,
     /// The imported CFD fields, if the flow is imported.
     pub imported: Vec<Arc<ImportedField>>,
+    /// The built-in model's field at t = 0, whose static pressure gives Cp.
+    suboff: Option<Arc<towline_flow::suboff_model::SuboffFlow>>,
 }
 
 /// One sampled point.
@@ -56,7 +66,8 @@ pub struct Sample {
     pub point: Vec3,
     /// Velocity relative to the body, body frame, m/s (zero inside the vehicle).
     pub velocity: Vec3,
-    /// Pressure coefficient 1 − |u|²/U∞² (steady Bernoulli in the body frame).
+    /// Pressure coefficient: the built-in model's static pressure, else 1 − |u|²/U∞² (steady
+    /// Bernoulli in the body frame) of the sampled velocity.
     pub cp: f64,
     /// Whether the point is inside the vehicle.
     pub inside: bool,
@@ -70,7 +81,8 @@ impl RelativeFlow {
         let case = Case::build(s, cache)?;
         let state = VehicleState::of_pose(&case.motion.pose(0.0), &s.current, 0.0);
         let imported = case.imported().to_vec();
-        Ok(Self { state, track: case.track.map(|t| t.track), surface: case.surface, speed: state.velocity.norm(), imported })
+        let suboff = case.track.as_ref().and_then(|t| t.suboff.first().cloned());
+        Ok(Self { state, track: case.track.map(|t| t.track), surface: case.surface, speed: state.velocity.norm(), imported, suboff })
     }
 
     /// Velocity relative to the body at `p` (zero inside the vehicle), and whether `p` is inside.
@@ -87,6 +99,16 @@ impl RelativeFlow {
         (onset + d, false)
     }
 
+    /// Pressure coefficient at `p` where the flow there is `u`: with the built-in model its static
+    /// pressure ([`towline_flow::suboff_model::SuboffFlow::pressure_coefficient`]; meaningful in
+    /// boundary layers and wakes), otherwise from steady Bernoulli on `u` ([`Self::cp`]).
+    pub fn pressure_coefficient(&self, p: &Vec3, u: &Vec3) -> f64 {
+        match &self.suboff {
+            Some(f) => f.pressure_coefficient(p),
+            None => self.cp(u),
+        }
+    }
+
     /// Pressure coefficient from steady Bernoulli in the body frame, 1 − |u|²/U∞².
     pub fn cp(&self, u: &Vec3) -> f64 {
         if self.speed > 0.0 {
@@ -100,7 +122,7 @@ impl RelativeFlow {
     pub fn sample(&self, p: &Vec3) -> Sample {
         let (u, inside) = self.at(p);
         let outside = !inside && !self.imported.is_empty() && !self.imported.iter().any(|f| f.contains(p));
-        Sample { point: *p, velocity: u, cp: self.cp(&u), inside, outside }
+        Sample { point: *p, velocity: u, cp: self.pressure_coefficient(p, &u), inside, outside }
     }
 }
 

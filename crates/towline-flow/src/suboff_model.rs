@@ -463,6 +463,25 @@ impl SuboffFlow {
         Ok(model)
     }
 
+    /// The static pressure coefficient at body point `p`, Cp = (p − p∞)/(½ρ|u∞(p)|²) with the
+    /// local onset speed (docs/flow.md "Pressure"): from the outer flow — the potential flow with
+    /// the sail's and fins' vortices — by Bernoulli in the body frame, evaluated at the point
+    /// itself. A boundary layer or a wake leaves the static pressure of the flow outside it
+    /// (thin-layer theory: ∂p/∂n ≈ 0 across them), so their velocity deficits do not enter; the
+    /// propeller's jump is not modelled in it. At and inside the surface, the surface value.
+    pub fn pressure_coefficient(&self, p: &Vec3) -> f64 {
+        let onset = self.potential.onset(*p);
+        let u2 = onset.norm_squared();
+        if !(u2 > 0.0 && u2.is_finite()) {
+            return 0.0;
+        }
+        if self.inside(p) {
+            return self.potential.cp_at(*p).unwrap_or(1.0);
+        }
+        let u = self.potential.velocity_fast(*p) + self.vortex_velocity(p);
+        1.0 - u.norm_squared() / u2
+    }
+
     /// Whether `p` lies in the precomputed grid.
     pub fn grid_contains(&self, p: &Vec3) -> bool {
         self.grid.as_ref().is_some_and(|g| g.contains(p))

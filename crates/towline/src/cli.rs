@@ -115,7 +115,8 @@ pub struct FoamRunArgs {
 /// `towline flow …`
 #[derive(Debug, Subcommand)]
 pub enum FlowCommand {
-    /// Velocity relative to the body (body frame) and Cp at the points of a CSV file.
+    /// Velocity relative to the body (body frame) and Cp (the static pressure with the built-in
+    /// model) at the points of a CSV file.
     Sample(FlowSampleArgs),
     /// The field on a grid around the vehicle as VTK (.vti image data or .vtu unstructured),
     /// with velocity, vorticity and Cp, for ParaView.

@@ -94,10 +94,9 @@ fn export(a: &FlowExportArgs) -> Result<(), Failure> {
     say_notes(out.notes());
     let flow = RelativeFlow::of(&s, &flow_cache()).map_err(failure)?;
     let bar = Progress::count(grid.len() as u64, "sampling the flow", false);
-    let (velocity, inside) = sample_grid(&flow, &grid, &|n| bar.advance(n));
+    let (velocity, cp, inside) = sample_grid(&flow, &grid, &|n| bar.advance(n));
     bar.finish();
     let vorticity = grid.vorticity(&velocity);
-    let cp: Vec<f64> = velocity.iter().map(|u| flow.cp(u)).collect();
     let data = GridData { velocity: &velocity, vorticity: &vorticity, cp: &cp, inside: &inside };
     let enc = if a.ascii { VtkEncoding::Ascii } else { VtkEncoding::Zlib };
     let written = if ext == "vti" { write_vti(out.writer(), &grid, &data, enc) } else { write_vtu(out.writer(), &grid, &data, enc) };
