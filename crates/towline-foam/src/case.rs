@@ -193,13 +193,14 @@ pub fn write_case_into(dir: &Path, spec: &CaseSpec, force: bool) -> Result<CaseI
     for (name, text) in fields::initial_fields(&design) {
         put(&format!("0.orig/{name}"), text);
     }
+    let mut manifest = Manifest::of(&design);
     let launcher = if spec.ranks > 1 { Some(crate::launcher::Launcher::choose(spec.mpirun.as_deref())?) } else { None };
-    let steps = crate::steps::plan(&Manifest::of(&design).step_inputs(), spec.ranks, launcher.as_ref());
+    let steps = crate::steps::plan(&manifest.step_inputs(), spec.ranks, launcher.as_ref());
+    manifest.steps = steps.iter().map(|st| (st.name.clone(), st.command_line())).collect();
     put("Allrun", crate::writers::scripts::allrun(&steps));
     put("Allclean", crate::writers::scripts::allclean());
     let foam_file = format!("{}.foam", dir.file_name().and_then(|n| n.to_str()).filter(|n| !n.is_empty()).unwrap_or("case"));
     put(&foam_file, String::new());
-    let mut manifest = Manifest::of(&design);
     files.push((PathBuf::from(format!("constant/triSurface/{}", snappy::STL)), mesh.to_binary_stl(&header)));
     manifest.files = files.iter().map(|(p, _)| p.to_string_lossy().into_owned()).collect();
     prepare_dir(dir, &files.iter().map(|(p, _)| p.clone()).collect::<Vec<_>>(), force)?;

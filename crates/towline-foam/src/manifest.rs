@@ -201,7 +201,8 @@ pub struct Manifest {
     pub lines: Vec<LineRecord>,
     /// Fields sampled by probes and lines.
     pub sampled_fields: Vec<String>,
-    /// The run's steps for `ranks` (name and command line).
+    /// The run's steps for `ranks` (name and command line), as the case writer planned them
+    /// (the same steps its `Allrun` runs).
     pub steps: Vec<(String, Vec<String>)>,
     /// The files [`crate::write_case`] wrote, relative to the case (the manifest aside): what a
     /// later `write_case` into the same folder may replace.
@@ -220,7 +221,7 @@ impl Manifest {
         crate::steps::StepInputs { solver: &self.solver, topo_set: self.topo_set, potential_init: self.potential_init }
     }
 
-    /// The manifest of a design.
+    /// The manifest of a design, without its steps and files (the case writer adds them).
     pub fn of(d: &Design) -> Self {
         let s = &d.spec;
         let regions = d
@@ -236,7 +237,7 @@ impl Manifest {
                 }
             })
             .collect();
-        let mut m = Self {
+        Self {
             format: FORMAT.into(),
             version: VERSION,
             name: s.name.clone(),
@@ -301,13 +302,7 @@ impl Manifest {
             sampled_fields: crate::writers::functions::sampled_fields(d),
             steps: Vec::new(),
             files: Vec::new(),
-        };
-        let launcher = (s.ranks > 1).then(|| crate::launcher::Launcher::choose(s.mpirun.as_deref()).ok()).flatten();
-        m.steps = crate::steps::plan(&m.step_inputs(), s.ranks, launcher.as_ref())
-            .iter()
-            .map(|st| (st.name.clone(), st.command_line()))
-            .collect();
-        m
+        }
     }
 
     /// Reads `towline-case.json` from a case directory.
