@@ -243,31 +243,34 @@ fn panel_resolution() -> Resolution {
     Resolution { around: 24, axial: 48, sail_stations: 10, fin_stations: 8, side_levels: 5, top_points: 4 }
 }
 
+/// The value kept in `slot`, built by `build` on the first call and then shared for the rest of
+/// the process; the flag says whether this call built it. A failed build leaves the slot empty.
+fn once_per_process<T>(
+    slot: &Mutex<Option<Arc<T>>>,
+    build: impl FnOnce() -> Result<T, SuboffFlowError>,
+) -> Result<(Arc<T>, bool), SuboffFlowError> {
+    // A poisoned lock only means another build panicked; the slot is still None or whole.
+    let mut slot = slot.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some(value) = slot.as_ref() {
+        return Ok((Arc::clone(value), false));
+    }
+    let value = Arc::new(build()?);
+    *slot = Some(Arc::clone(&value));
+    Ok((value, true))
+}
+
 /// The panel body of AFF-8 (`appended`) or AFF-1, built once per process: it does not depend on
 /// the state, whose solution is a combination of its six unit solutions. The flag says whether
 /// this call built it.
 fn panel_body(appended: bool) -> Result<(Arc<PanelBody>, bool), SuboffFlowError> {
     static BODIES: [Mutex<Option<Arc<PanelBody>>>; 2] = [Mutex::new(None), Mutex::new(None)];
-    // A poisoned lock only means another build panicked; the slot is still None or whole.
-    let mut slot = BODIES[usize::from(appended)].lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(body) = slot.as_ref() {
-        return Ok((Arc::clone(body), false));
-    }
-    let body = Arc::new(PanelBody::new(&suboff_mesh(appended, &panel_resolution()))?);
-    *slot = Some(Arc::clone(&body));
-    Ok((body, true))
+    once_per_process(&BODIES[usize::from(appended)], || Ok(PanelBody::new(&suboff_mesh(appended, &panel_resolution()))?))
 }
 
 /// The axisymmetric AFF-1 potential flow behind the boundary layer, solved once per process.
 fn aff1() -> Result<Arc<Aff1>, SuboffFlowError> {
     static AFF1: Mutex<Option<Arc<Aff1>>> = Mutex::new(None);
-    let mut slot = AFF1.lock().unwrap_or_else(|e| e.into_inner());
-    if let Some(a) = slot.as_ref() {
-        return Ok(Arc::clone(a));
-    }
-    let a = Arc::new(Aff1::new(200)?);
-    *slot = Some(Arc::clone(&a));
-    Ok(a)
+    once_per_process(&AFF1, || Ok(Aff1::new(200)?)).map(|(a, _)| a)
 }
 
 /// The hull's boundary layer at one speed: its resistance, the solution and the velocity profiles

@@ -167,7 +167,7 @@ impl<'a> Section<'a> {
             None => default,
             Some(v) => self.parse_vec3(key, v, rule)?,
         };
-        self.record(key, toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect()));
+        self.record(key, floats(&v));
         Ok(v)
     }
 
@@ -217,6 +217,11 @@ impl<'a> Section<'a> {
         }
         Ok(())
     }
+}
+
+/// `[x, y, …]` as a TOML array of floats, for the resolved scenario.
+fn floats(v: &[f64]) -> toml::Value {
+    toml::Value::Array(v.iter().map(|x| toml::Value::Float(*x)).collect())
 }
 
 fn as_number(v: &toml::Value) -> Option<f64> {
@@ -328,7 +333,7 @@ pub(super) fn read(table: &toml::Table, file: &str, overridden: &[Override]) -> 
         None => None,
         Some(v) => {
             let a = b.parse_vec3("anchor", v, Rule::Finite)?;
-            b.record("anchor", toml::Value::Array(a.iter().map(|x| toml::Value::Float(*x)).collect()));
+            b.record("anchor", floats(&a));
             Some(Vec3::from(a))
         }
     };
@@ -385,7 +390,7 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
     let speed = v.number("speed", 0.0, Rule::NonNegative)?;
     let (tow_point, tow_point_label) = match v.raw("tow_point") {
         None => {
-            v.record("tow_point", toml::Value::Array(vec![toml::Value::Float(0.0); 3]));
+            v.record("tow_point", floats(&[0.0; 3]));
             (Vec3::zeros(), "[0, 0, 0]".to_string())
         }
         Some(toml::Value::String(s)) => match towline_vehicle::tow_points::preset(s) {
@@ -417,7 +422,7 @@ fn read_vehicle(root: &mut Section) -> Result<VehicleSpec, ScenarioError> {
         }
         Some(val) => {
             let p = v.parse_vec3("tow_point", val, Rule::Finite)?;
-            v.record("tow_point", toml::Value::Array(p.iter().map(|x| toml::Value::Float(*x)).collect()));
+            v.record("tow_point", floats(&p));
             (Vec3::from(p), val.to_string())
         }
     };
