@@ -55,24 +55,19 @@ pub fn vehicle_vtp(mesh: &towline_vehicle::geometry::mesh::TriMesh) -> Vec<u8> {
     );
     let mut out = Vec::with_capacity(head.len() + sizes.iter().sum::<usize>() + 32);
     out.extend_from_slice(head.as_bytes());
-    out.extend_from_slice(&((8 * 3 * nv) as u32).to_le_bytes());
-    for v in &mesh.vertices {
-        for c in [v.x, v.y, v.z] {
-            out.extend_from_slice(&c.to_le_bytes());
-        }
-    }
-    out.extend_from_slice(&((8 * 3 * nt) as u32).to_le_bytes());
-    for t in &mesh.triangles {
-        for &i in t {
-            out.extend_from_slice(&i64::from(i).to_le_bytes());
-        }
-    }
-    out.extend_from_slice(&((8 * nt) as u32).to_le_bytes());
-    for k in 1..=nt as i64 {
-        out.extend_from_slice(&(3 * k).to_le_bytes());
-    }
+    append_block(&mut out, &mut mesh.vertices.iter().flat_map(|v| [v.x, v.y, v.z]).map(f64::to_le_bytes), 3 * nv);
+    append_block(&mut out, &mut mesh.triangles.iter().flatten().map(|&i| i64::from(i).to_le_bytes()), 3 * nt);
+    append_block(&mut out, &mut (1..=nt as i64).map(|k| (3 * k).to_le_bytes()), nt);
     out.extend_from_slice(b"\n  </AppendedData>\n</VTKFile>\n");
     out
+}
+
+/// Appends one raw block of `count` 8-byte values: its UInt32 byte count, then the values.
+fn append_block(out: &mut Vec<u8>, values: &mut dyn Iterator<Item = [u8; 8]>, count: usize) {
+    out.extend_from_slice(&((8 * count) as u32).to_le_bytes());
+    for v in values {
+        out.extend_from_slice(&v);
+    }
 }
 
 /// The arrays of one frame, in the order they are appended.
@@ -120,23 +115,17 @@ fn polyline(frame: &Frame, in_frame: SeriesFrame) -> Vec<u8> {
     );
     let mut out = Vec::with_capacity(head.len() + at + 32);
     out.extend_from_slice(head.as_bytes());
-    let block = |out: &mut Vec<u8>, values: &mut dyn Iterator<Item = [u8; 8]>, count: usize| {
-        out.extend_from_slice(&((8 * count) as u32).to_le_bytes());
-        for v in values {
-            out.extend_from_slice(&v);
-        }
-    };
     let vecs = |v: &[towline_core::Vec3]| v.iter().flat_map(|p| [p.x, p.y, p.z]).map(f64::to_le_bytes).collect::<Vec<_>>();
     let (points, other) = match in_frame {
         SeriesFrame::Earth => (&frame.positions, &frame.body_positions),
         SeriesFrame::Body => (&frame.body_positions, &frame.positions),
     };
-    block(&mut out, &mut vecs(points).into_iter(), 3 * n);
-    block(&mut out, &mut frame.tensions.iter().map(|t| t.to_le_bytes()), n);
-    block(&mut out, &mut vecs(&frame.velocities).into_iter(), 3 * n);
-    block(&mut out, &mut vecs(other).into_iter(), 3 * n);
-    block(&mut out, &mut (0..n as i64).map(i64::to_le_bytes), n);
-    block(&mut out, &mut std::iter::once((n as i64).to_le_bytes()), 1);
+    append_block(&mut out, &mut vecs(points).into_iter(), 3 * n);
+    append_block(&mut out, &mut frame.tensions.iter().map(|t| t.to_le_bytes()), n);
+    append_block(&mut out, &mut vecs(&frame.velocities).into_iter(), 3 * n);
+    append_block(&mut out, &mut vecs(other).into_iter(), 3 * n);
+    append_block(&mut out, &mut (0..n as i64).map(i64::to_le_bytes), n);
+    append_block(&mut out, &mut std::iter::once((n as i64).to_le_bytes()), 1);
     out.extend_from_slice(b"\n  </AppendedData>\n</VTKFile>\n");
     out
 }
