@@ -44,6 +44,7 @@ pub mod run_plots;
 pub mod scenario;
 pub mod state;
 pub mod study;
+pub mod study_request;
 pub mod sweep;
 pub mod threads;
 pub mod track;

@@ -361,7 +361,8 @@ impl StudyRow {
         }
     }
 
-    fn of(r: &StudyRun, o: &Outcome) -> Self {
+    /// The row of run `r` that produced `o`.
+    pub fn of(r: &StudyRun, o: &Outcome) -> Self {
         let m = &o.summary;
         let wake_drag = if m.energy.drag_work != 0.0 { (m.energy.drag_work_wake / m.energy.drag_work).abs() } else { 0.0 };
         Self {
