@@ -67,3 +67,33 @@ def test_forces_are_those_of_flow_forces(cli, repo):
     assert got["resistance"] == pytest.approx(expected["resistance"], rel=1e-12)
     assert got["thrust"] == pytest.approx(expected["thrust"], rel=1e-12)
     assert got["resistance"] == pytest.approx(got["friction"] + got["pressure"], rel=1e-12)
+
+
+def test_lines_behind_the_sail_are_those_of_flow_lines(cli, tmp_path, repo):
+    default = repo / "scenarios" / "default.toml"
+    p = cli("flow", "lines", str(default), "--out", str(tmp_path / "l.csv"), "--heights", "0.03,0.1", "--points", "20")
+    assert p.returncode == 0, p.stderr
+    with open(tmp_path / "l.csv", newline="") as f:
+        rows = list(csv.reader(f))
+    lines = towline.flow_lines(default, heights=[0.03, 0.1], points=20)
+    assert lines.columns == rows[0]
+    np.testing.assert_allclose(lines.data, np.array(rows[1:], dtype=float), rtol=1e-9, atol=1e-12)
+    with pytest.raises(towline.InputError, match="heights"):
+        towline.flow_lines(default, heights=[])
+
+
+def test_exported_grid_and_geometry_are_the_command_lines_files(cli, tmp_path, repo):
+    default = repo / "scenarios" / "default.toml"
+    assert cli("flow", "export", str(default), "--out", str(tmp_path / "cli.vti"), "--spacing", "0.2").returncode == 0
+    towline.flow_export(default, tmp_path / "py.vti", spacing=0.2)
+    assert (tmp_path / "py.vti").read_bytes() == (tmp_path / "cli.vti").read_bytes()
+    assert cli("geometry", "suboff-aff1", "--stl", str(tmp_path / "cli.stl"), "--resolution", "32").returncode == 0
+    info = towline.geometry("suboff-aff1", tmp_path / "py.stl", resolution=32)
+    assert (tmp_path / "py.stl").read_bytes() == (tmp_path / "cli.stl").read_bytes()
+    assert info["triangles"] > 0 and info["volume"] > 0
+    with pytest.raises(towline.InputError, match="suboff-aff9"):
+        towline.geometry("suboff-aff9", tmp_path / "x.stl")
+    (tmp_path / "mine.vti").write_text("not towline's")
+    with pytest.raises(towline.InputError, match="mine.vti"):
+        towline.flow_export(default, tmp_path / "mine.vti", spacing=0.2)
+    assert (tmp_path / "mine.vti").read_text() == "not towline's"

@@ -173,3 +173,61 @@ def version() -> str:
 def clear_cache() -> None:
     """Forgets the flow fields this process has built (they are shared by every call)."""
     _towline.clear_cache()
+
+
+class Table(NamedTuple):
+    """A numeric table: its column names and an (rows, columns) float64 array."""
+
+    columns: list[str]
+    data: np.ndarray
+
+    def column(self, name: str) -> np.ndarray:
+        """One column by name."""
+        return self.data[:, self.columns.index(name)]
+
+
+def flow_lines(
+    scenario: ScenarioLike,
+    set: Overrides = None,
+    *,
+    heights: Optional[Iterable[float]] = None,
+    x_from: Optional[float] = None,
+    x_to: Optional[float] = None,
+    points: Optional[int] = None,
+) -> Table:
+    """Velocity and vorticity along lines behind the sail, as ``towline flow lines`` writes
+    them (docs/flow.md): columns line, height, x, y, z, u, v, w, vorticity_x/y/z, vorticity.
+    ``heights`` are m above the hull top; ``x_from``/``x_to`` body-frame x (m)."""
+    columns, data, rows = _towline.flow_lines(
+        heights=None if heights is None else [float(h) for h in heights],
+        x_from=x_from,
+        x_to=x_to,
+        points=points,
+        **source_of(scenario, set),
+    )
+    return Table(columns, np.frombuffer(data, dtype="<f8").reshape(rows, len(columns)).copy())
+
+
+def flow_export(
+    scenario: ScenarioLike,
+    out: Union[str, os.PathLike],
+    set: Overrides = None,
+    *,
+    spacing: float = 0.05,
+    ascii: bool = False,
+    force: bool = False,
+) -> "os.PathLike[str]":
+    """Writes the flow on a grid around the vehicle as VTK XML (``.vti`` or ``.vtu``; zlib
+    binary unless ``ascii``), as ``towline flow export`` does; returns the file's path."""
+    from pathlib import Path
+
+    _towline.flow_export(os.fspath(out), spacing=spacing, ascii=ascii, force=force, **source_of(scenario, set))
+    return Path(out)
+
+
+def geometry(vehicle: str, stl: Union[str, os.PathLike], *, resolution: int = 128, force: bool = False) -> dict[str, Any]:
+    """Writes the watertight surface of ``vehicle`` (``"suboff-aff1"``, ``"suboff-aff8"``) as
+    binary STL, as ``towline geometry`` does; returns its triangles, vertices, volume (m³) and
+    area (m²)."""
+    triangles, vertices, volume, area = _towline.geometry(vehicle, os.fspath(stl), resolution=resolution, force=force)
+    return {"triangles": triangles, "vertices": vertices, "volume": volume, "area": area}

@@ -44,3 +44,24 @@ def study(
     force: bool = False,
     jobs: int = 0,
 ) -> tuple[str, Optional[str], str]: ...
+def flow_lines(
+    heights: Optional[list[float]] = None,
+    x_from: Optional[float] = None,
+    x_to: Optional[float] = None,
+    points: Optional[int] = None,
+    path: Optional[str] = None,
+    text: Optional[str] = None,
+    origin: str = ...,
+    set: list[str] = ...,
+) -> tuple[list[str], bytes, int]: ...
+def flow_export(
+    out: str,
+    spacing: float = 0.05,
+    ascii: bool = False,
+    force: bool = False,
+    path: Optional[str] = None,
+    text: Optional[str] = None,
+    origin: str = ...,
+    set: list[str] = ...,
+) -> tuple[int, int, int]: ...
+def geometry(vehicle_name: str, stl_path: str, resolution: int = 128, force: bool = False) -> tuple[int, int, float, float]: ...

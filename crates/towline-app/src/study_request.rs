@@ -173,7 +173,7 @@ impl StudyReport {
 
     /// Computing time of the runs run now, summed over threads, s.
     pub fn computing_s(&self) -> f64 {
-        self.runs.iter().filter(|d| matches!(d.source, Source::Ran(_))).map(|d| d.row.wall_time_s).sum()
+        self.runs.iter().filter(|d| matches!(d.source, Source::Ran(_))).map(|d| d.row.wall_time_s).sum::<f64>() + 0.0
     }
 
     /// The failure of the study as a whole when any run stopped early.

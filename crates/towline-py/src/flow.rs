@@ -63,3 +63,44 @@ pub fn flow_forces(py: Python<'_>, path: Option<String>, text: Option<String>, o
         Ok(value.to_string())
     })
 }
+
+/// Velocity and vorticity along lines behind the sail (`towline flow lines`): the table of
+/// its CSV as (columns, float64 bytes, rows). `heights` (m above the hull top), `x_from`,
+/// `x_to` (body-frame x, m) and `points` replace the defaults where given.
+#[pyfunction]
+#[pyo3(signature = (heights=None, x_from=None, x_to=None, points=None, path=None, text=None, origin="<scenario built in Python>", set=Vec::new()))]
+#[allow(clippy::too_many_arguments, clippy::type_complexity)]
+pub fn flow_lines<'py>(
+    py: Python<'py>,
+    heights: Option<Vec<f64>>,
+    x_from: Option<f64>,
+    x_to: Option<f64>,
+    points: Option<usize>,
+    path: Option<String>,
+    text: Option<String>,
+    origin: &str,
+    set: Vec<String>,
+) -> PyResult<(Vec<String>, Bound<'py, PyBytes>, usize)> {
+    use towline_app::flow_lines::{lines_csv, sample_lines, LineSet};
+    let scenario = load(path.as_deref(), text.as_deref(), origin, &set)?;
+    let mut lines = LineSet::default();
+    if let Some(h) = heights {
+        lines.heights = h;
+    }
+    if let Some(x) = x_from {
+        lines.x_end = x + (lines.x_end - lines.x_start);
+        lines.x_start = x;
+    }
+    if let Some(x) = x_to {
+        lines.x_end = x;
+    }
+    if let Some(n) = points {
+        lines.points = n;
+    }
+    lines.check().map_err(|e| input(format!("heights/x_from/x_to/points: {e}")))?;
+    let csv = py.detach(|| {
+        let flow = RelativeFlow::of(&scenario, &crate::cache::shared()).map_err(to_py)?;
+        sample_lines(&flow, &lines).map(|p| lines_csv(&p)).map_err(input)
+    })?;
+    Ok(crate::outcome::numeric_table(py, &csv))
+}

@@ -9,6 +9,7 @@
 
 mod cache;
 mod errors;
+mod files;
 mod flow;
 mod outcome;
 mod source;
@@ -39,6 +40,9 @@ fn _towline(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<outcome::RunOutcome>()?;
     m.add_function(wrap_pyfunction!(flow::sample_flow, m)?)?;
     m.add_function(wrap_pyfunction!(flow::flow_forces, m)?)?;
+    m.add_function(wrap_pyfunction!(flow::flow_lines, m)?)?;
+    m.add_function(wrap_pyfunction!(files::geometry, m)?)?;
+    m.add_function(wrap_pyfunction!(files::flow_export, m)?)?;
     m.add_function(wrap_pyfunction!(study::plan_study, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_planned, m)?)?;
     m.add_function(wrap_pyfunction!(study::study, m)?)?;

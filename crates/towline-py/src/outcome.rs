@@ -17,7 +17,7 @@ pub struct RunOutcome {
 /// A CSV table of numbers as (its columns, its rows × columns as little-endian float64
 /// bytes, the number of rows). towline's own CSV writers give the text, so the columns are
 /// exactly the files'.
-fn numeric_table<'py>(py: Python<'py>, csv: &str) -> (Vec<String>, Bound<'py, PyBytes>, usize) {
+pub fn numeric_table<'py>(py: Python<'py>, csv: &str) -> (Vec<String>, Bound<'py, PyBytes>, usize) {
     let mut lines = csv.lines();
     let columns: Vec<String> = lines.next().unwrap_or_default().split(',').map(str::to_string).collect();
     let mut bytes = Vec::new();
