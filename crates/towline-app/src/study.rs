@@ -693,7 +693,8 @@ pub fn commit(
     results: towline_io::output::ResultsDir,
 ) -> Result<towline_io::output::Committed> {
     let base = spec.scenario.as_ref().map(|p| p.display().to_string());
-    for d in done {
+    // The run folders in parallel: each is its own files (plots, tables), independent of the rest.
+    done.par_iter().try_for_each(|d| -> Result<()> {
         let folder = results.path(&format!("runs/{}", d.run.id));
         match &d.source {
             Source::Ran(o) => o.write_into(&folder, &d.run.scenario)?,
@@ -706,9 +707,8 @@ pub fn commit(
         }
         let rec = Record { set: d.run.set.clone(), scenario: base.clone(), row: d.row.clone() };
         let json = serde_json::to_string_pretty(&rec).map_err(|e| AppError::Failed(e.to_string()))?;
-        std::fs::write(folder.join("study-run.json"), json)
-            .map_err(|e| AppError::Failed(format!("cannot write {}: {e}", folder.display())))?;
-    }
+        std::fs::write(folder.join("study-run.json"), json).map_err(|e| AppError::Failed(format!("cannot write {}: {e}", folder.display())))
+    })?;
     let rows: Vec<StudyRow> = done.iter().map(|d| d.row.clone()).collect();
     results.write("study.csv", table(&rows).as_bytes())?;
     #[derive(Serialize)]

@@ -44,5 +44,9 @@ fn bench((velocity, omega, rudder_deg, name): (Vec3, Vec3, f64, &str)) {
         "    panel body {:.2} s (once per process), boundary layer {:.2} s, vortices and propeller {:.2} s, grid {:.2} s",
         b.panel_body, b.boundary_layer, b.vortices_and_propeller, b.grid
     );
+    println!(
+        "      of the grid: unit-motion potentials {:.2} s (once per process each), vortex grid {:.2} s; potential {:.2} s and corrections {:.2} s of CPU time",
+        b.unit_potentials, b.vortex_grid, b.potential_cpu, b.corrections_cpu
+    );
     println!("  sampling {:.1} million points per second (target: 10) [checksum {checksum:.3e}]", rate / 1e6);
 }

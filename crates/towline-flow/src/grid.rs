@@ -68,6 +68,15 @@ impl Axis {
     }
 }
 
+/// How a field behaves under the mirror y → −y (see [`GridField::from_fn_mirrored_y_with`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Parity {
+    /// u(x, −y, z) = M u(x, y, z), M = diag(1, −1, 1).
+    Even,
+    /// u(x, −y, z) = −M u(x, y, z).
+    Odd,
+}
+
 /// Vectors on the nodes of a rectilinear grid, x fastest.
 #[derive(Debug, Clone, PartialEq)]
 pub struct GridField {
@@ -106,6 +115,14 @@ impl GridField {
     /// requires. The y axis must be symmetric about 0 (checked; otherwise the whole grid is
     /// evaluated).
     pub fn from_fn_mirrored_y(x: Axis, y: Axis, z: Axis, f: impl Fn(&[Vec3], &mut [Vec3]) + Sync) -> Self {
+        Self::from_fn_mirrored_y_with(Parity::Even, x, y, z, f)
+    }
+
+    /// [`Self::from_fn_mirrored_y`] for a field of either [`Parity`]: an even field is
+    /// u(x, −y, z) = M u(x, y, z), an odd one u(x, −y, z) = −M u(x, y, z) (the flow of a body
+    /// symmetric about y = 0 in a sideways, rolling or yawing motion). On the plane an even
+    /// field has no lateral component and an odd one only a lateral component.
+    pub fn from_fn_mirrored_y_with(parity: Parity, x: Axis, y: Axis, z: Axis, f: impl Fn(&[Vec3], &mut [Vec3]) + Sync) -> Self {
         let ny = y.lines.len();
         let symmetric = (0..ny).all(|j| (y.lines[j] + y.lines[ny - 1 - j]).abs() <= 1e-12 * (1.0 + y.lines[j].abs()));
         if !symmetric {
@@ -115,20 +132,53 @@ impl GridField {
         let half = Axis::new(y.lines[j0..].to_vec());
         let upper = Self::from_fn(x.clone(), half, z.clone(), f);
         let (nx, nz, nh) = (x.lines.len(), z.lines.len(), ny - j0);
+        let odd = parity == Parity::Odd;
         let mut values = Vec::with_capacity(nx * ny * nz);
         for k in 0..nz {
             for j in 0..ny {
-                let (jj, sign) = if j >= j0 { (j - j0, 1.0) } else { (ny - 1 - j - j0, -1.0) };
+                let (jj, mirrored) = if j >= j0 { (j - j0, false) } else { (ny - 1 - j - j0, true) };
                 let row = nx * (jj + nh * k);
-                // On the plane itself the lateral component of a mirror-symmetric field
-                // vanishes; `f` alone may not give exactly that where the plane runs through a
-                // thin surface's edge (the sail's trailing edge), whose one-sided near-wall
-                // value would otherwise stand on the plane.
+                // On the plane itself symmetry fixes the components named above; `f` alone may
+                // not give exactly that where the plane runs through a thin surface's edge (the
+                // sail's trailing edge), whose one-sided near-wall value would otherwise stand on
+                // the plane.
                 let on_plane = j == j0;
-                values.extend(upper.values[row..row + nx].iter().map(|v| [v[0], if on_plane { 0.0 } else { sign * v[1] }, v[2]]));
+                values.extend(upper.values[row..row + nx].iter().map(|v| match (on_plane, odd) {
+                    (true, false) => [v[0], 0.0, v[2]],
+                    (true, true) => [0.0, v[1], 0.0],
+                    (false, false) if mirrored => [v[0], -v[1], v[2]],
+                    (false, true) if mirrored => [-v[0], v[1], -v[2]],
+                    _ => *v,
+                }));
             }
         }
         Self { x, y, z, values }
+    }
+
+    /// The index into [`Self::values`] of the node nearest `p` (for `p` a node of the grid:
+    /// that node), or None outside the box.
+    #[inline]
+    pub fn node_index(&self, p: &Vec3) -> Option<usize> {
+        if !self.contains(p) {
+            return None;
+        }
+        let near = |a: &Axis, v: f64| {
+            let (i, t) = a.locate(v);
+            if t > 0.5 {
+                i + 1
+            } else {
+                i
+            }
+        };
+        let (nx, ny) = (self.x.lines.len(), self.y.lines.len());
+        Some(near(&self.x, p.x) + nx * (near(&self.y, p.y) + ny * near(&self.z, p.z)))
+    }
+
+    /// The value at node `index` (see [`Self::node_index`]).
+    #[inline]
+    pub fn node_value(&self, index: usize) -> Vec3 {
+        let w = self.values[index];
+        Vec3::new(w[0] as f64, w[1] as f64, w[2] as f64)
     }
 
     /// Whether `p` lies inside the grid's box.
@@ -192,6 +242,27 @@ mod tests {
         let whole = GridField::from_fn(stretched(-1.0, 2.0, 11), ys.clone(), Axis::uniform(0.0, 1.0, 4), fill);
         let half = GridField::from_fn_mirrored_y(stretched(-1.0, 2.0, 11), ys, Axis::uniform(0.0, 1.0, 4), fill);
         assert_eq!(whole, half);
+        // And for an odd field, whose mirror image is −M u.
+        let o = |p: &Vec3| Vec3::new(p.y * (1.0 + p.x), p.x + p.y * p.y, p.y * p.z);
+        let fill_odd = |pts: &[Vec3], out: &mut [Vec3]| {
+            for (p, v) in pts.iter().zip(out.iter_mut()) {
+                *v = o(p);
+            }
+        };
+        let ys = Axis::new(vec![-2.0, -0.5, -0.1, 0.0, 0.1, 0.5, 2.0]);
+        let whole = GridField::from_fn(stretched(-1.0, 2.0, 11), ys.clone(), Axis::uniform(0.0, 1.0, 4), fill_odd);
+        let half = GridField::from_fn_mirrored_y_with(Parity::Odd, stretched(-1.0, 2.0, 11), ys, Axis::uniform(0.0, 1.0, 4), fill_odd);
+        assert_eq!(whole, half);
+        // Every node is found at its own index.
+        for k in 0..whole.z.lines.len() {
+            for j in 0..whole.y.lines.len() {
+                for i in 0..whole.x.lines.len() {
+                    let p = Vec3::new(whole.x.lines[i], whole.y.lines[j], whole.z.lines[k]);
+                    let n = i + whole.x.lines.len() * (j + whole.y.lines.len() * k);
+                    assert_eq!(whole.node_index(&p), Some(n));
+                }
+            }
+        }
         // Every point of an axis maps to the cell containing it.
         let a = stretched(0.0, 1.0, 40);
         for k in 0..1000 {

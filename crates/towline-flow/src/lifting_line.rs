@@ -17,7 +17,7 @@
 //! Simplifications, stated: the trailing vortices are straight and frozen (no roll-up, no
 //! decay); their images run along the hull axis and end at the stern, where the hull ends.
 
-use crate::vortex::{segment_velocity, semi_infinite_velocity};
+use crate::vortex::{segment_velocity, semi_infinite_velocity, FilamentSet};
 use towline_core::Vec3;
 
 /// A trapezoidal lifting surface in its mean plane.
@@ -224,8 +224,7 @@ pub struct LiftingLines {
     /// Strip loads, surface by surface.
     pub loads: Vec<Vec<StripLoad>>,
     /// The far field: each surface lumped into one lifting line on its quarter chord.
-    filaments: Vec<Filament>,
-    core: f64,
+    filaments: FilamentSet,
 }
 
 impl LiftingLines {
@@ -326,7 +325,14 @@ impl LiftingLines {
             let g: Vec<f64> = loads[s].iter().map(|l| l.gamma).collect();
             lifting_line_filaments(&nodes, &surface_paths, &g, image.as_ref(), &mut filaments);
         }
-        Self { planforms, loads, filaments, core }
+        let filaments = FilamentSet::new(
+            filaments.iter().map(|f| match *f {
+                Filament::Segment(a, b, g) => (a, Some(b), Vec3::zeros(), g),
+                Filament::SemiInfinite(a, d, g) => (a, None, d, g),
+            }),
+            core,
+        );
+        Self { planforms, loads, filaments }
     }
 
     /// Total force on surface `s`, N, body frame.
@@ -339,9 +345,14 @@ impl LiftingLines {
         self.loads.iter().flatten().fold(0.0f64, |m, l| m.max(l.gamma.abs()))
     }
 
+    /// How many straight filaments (finite and semi-infinite) make up the lines and images.
+    pub fn filament_count(&self) -> usize {
+        self.filaments.len()
+    }
+
     /// Velocity induced at `p` by the lumped lines and their images, m/s.
     pub fn velocity(&self, p: &Vec3) -> Vec3 {
-        self.filaments.iter().fold(Vec3::zeros(), |acc, f| acc + f.velocity(self.core, p))
+        self.filaments.velocity(p)
     }
 }
 

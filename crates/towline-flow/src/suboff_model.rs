@@ -18,7 +18,7 @@
 use crate::body_frame::BodyField;
 use crate::boundary_layer::{Aff1, BoundaryLayerSolution, Resistance, VelocityProfile, Water};
 use crate::crossflow_vortices::{CrossflowVortexOptions, CrossflowVortices};
-use crate::grid::{Axis, GridField};
+use crate::grid::{Axis, GridField, Parity};
 use crate::lifting_line::{cylinder_onset, ImageBody, LiftingLines, Planform};
 use crate::panel::{PanelBody, PanelSolution};
 use crate::propeller::{ActuatorDisk, Thrust, PROPELLER_STATION};
@@ -151,6 +151,17 @@ pub struct FieldBuildTimings {
     pub vortices_and_propeller: f64,
     /// Filling the grid (vortex grid, potential by the treecode, corrections).
     pub grid: f64,
+    /// Of the grid: the coarse grid of the vortices' velocity (wall time).
+    pub vortex_grid: f64,
+    /// Of the grid: the unit-motion potential grids this state needed and the process did not
+    /// have yet (wall time; 0 when every one was there).
+    pub unit_potentials: f64,
+    /// Of the grid: the potential velocities composed from the unit-motion grids, summed over
+    /// threads (CPU time).
+    pub potential_cpu: f64,
+    /// Of the grid: the corrections (boundary layer, wakes, propeller) and the vortex grid's
+    /// interpolation, summed over threads (CPU time).
+    pub corrections_cpu: f64,
 }
 
 impl FieldBuildTimings {
@@ -289,6 +300,10 @@ struct HullLayer {
 fn hull_layer(speed: f64, water: Water) -> Result<Arc<HullLayer>, SuboffFlowError> {
     type Key = (u64, u64, u64);
     static LAYERS: Mutex<Vec<(Key, Arc<HullLayer>)>> = Mutex::new(Vec::new());
+    // To the nanometre per second: the speed of a pitched or drifting state is |v| of rotated
+    // components, which rounding leaves a few ulps off the straight state's; the layers of the
+    // two are the same, and are computed once.
+    let speed = (speed * 1e9).round() / 1e9;
     let key = (speed.to_bits(), water.density.to_bits(), water.kinematic_viscosity.to_bits());
     if let Some((_, l)) = LAYERS.lock().unwrap_or_else(|e| e.into_inner()).iter().find(|(k, _)| *k == key) {
         return Ok(Arc::clone(l));
@@ -356,6 +371,7 @@ impl SuboffFlow {
         timings.panel_body = body_time;
         timings.boundary_layer = layer_time;
         let potential = body.solution(velocity, angular_velocity);
+        let motion = [velocity.x, velocity.y, velocity.z, angular_velocity.x, angular_velocity.y, angular_velocity.z];
         let t0 = Instant::now();
         let stream = -velocity / speed;
         let water = options.water;
@@ -460,7 +476,12 @@ impl SuboffFlow {
         model.timings.vortices_and_propeller = t0.elapsed().as_secs_f64();
         let t0 = Instant::now();
         if options.grid_spacing > 0.0 && options.grid_spacing.is_finite() {
-            model.grid = Some(model.precompute(options.grid_spacing));
+            let t_units = Instant::now();
+            let units = unit_potentials(&body, options.appended, options.grid_spacing, &motion, &model.surface)?;
+            model.timings.unit_potentials = t_units.elapsed().as_secs_f64();
+            let (field, [vortex, potential, corrections]) = model.precompute(options.grid_spacing, &units);
+            model.grid = Some(field);
+            (model.timings.vortex_grid, model.timings.potential_cpu, model.timings.corrections_cpu) = (vortex, potential, corrections);
         }
         model.timings.grid = t0.elapsed().as_secs_f64();
         Ok(model)
@@ -603,8 +624,10 @@ impl SuboffFlow {
         u
     }
 
-    fn precompute(&self, h: f64) -> GridField {
+    fn precompute(&self, h: f64, units: &[(f64, Arc<GridField>)]) -> (GridField, [f64; 3]) {
+        use std::sync::atomic::{AtomicU64, Ordering::Relaxed};
         let grid = |h: f64, growth: f64, f: &(dyn Fn(&[Vec3], &mut [Vec3]) + Sync)| self.stretched_grid(h, growth, f);
+        let t_vortex = Instant::now();
         // The vortices' flow is smooth on the scale of their cores (3 cm): tabulated on a grid
         // twice as coarse, it costs an eighth of the filament sums.
         let vortices = (self.lift.is_some() || self.vortex_pair.is_some()).then(|| {
@@ -614,75 +637,163 @@ impl SuboffFlow {
                 }
             })
         });
+        let vortex_s = t_vortex.elapsed().as_secs_f64();
+        let (potential_ns, corrections_ns) = (AtomicU64::new(0), AtomicU64::new(0));
         let vortex_at = |p: &Vec3| match &vortices {
             Some(g) if g.contains(p) => g.sample(p),
             Some(_) => self.vortex_velocity(p),
             None => Vec3::zeros(),
         };
-        grid(h, 1.15, &|points, out| {
-            // The potential part in one batch through the treecode, then the corrections.
-            let outside: Vec<usize> = (0..points.len()).filter(|&k| !self.inside(&points[k])).collect();
-            let pts: Vec<Vec3> = outside.iter().map(|&k| points[k]).collect();
-            let mut pot = vec![Vec3::zeros(); pts.len()];
-            if self.potential.velocities(&pts, &mut pot).is_ok() {
-                out.fill(Vec3::zeros());
-                for (j, &k) in outside.iter().enumerate() {
-                    out[k] = self.corrected_with(&points[k], pot[j] + vortex_at(&points[k]));
+        let field = grid(h, 1.15, &|points, out| {
+            // The potential part composed from the unit-motion grids at each node (the same
+            // axes: a node's index in them), then the corrections.
+            let (mut potential_t, mut corrections_t) = (0u64, 0u64);
+            for (p, o) in points.iter().zip(out.iter_mut()) {
+                let t0 = Instant::now();
+                if self.inside(p) {
+                    *o = Vec3::zeros();
+                    continue;
                 }
-            } else {
-                for (p, o) in points.iter().zip(out.iter_mut()) {
-                    *o = self.direct(p);
-                }
+                let pot = match units.first().and_then(|(_, g)| g.node_index(p)) {
+                    Some(n) => units.iter().fold(Vec3::zeros(), |acc, (c, g)| acc + g.node_value(n) * *c),
+                    None => self.potential.velocity_fast(*p),
+                };
+                let t1 = Instant::now();
+                *o = self.corrected_with(p, pot + vortex_at(p));
+                potential_t += (t1 - t0).as_nanos() as u64;
+                corrections_t += t1.elapsed().as_nanos() as u64;
             }
-        })
+            potential_ns.fetch_add(potential_t, Relaxed);
+            corrections_ns.fetch_add(corrections_t, Relaxed);
+        });
+        (field, [vortex_s, 1e-9 * potential_ns.into_inner() as f64, 1e-9 * corrections_ns.into_inner() as f64])
     }
 
-    /// A grid of spacing `h` near the body, stretched beyond, filled by `f`.
+    /// A grid of spacing `h` near the body, stretched beyond ([`grid_axes`]), filled by `f`.
     fn stretched_grid(&self, h: f64, growth: f64, f: &(dyn Fn(&[Vec3], &mut [Vec3]) + Sync)) -> GridField {
-        // Stretched axes: spacing h within 0.35 m of the axis (to 0.55 m above it, over the
-        // sail) along the hull and 1.5 m of wake, growing by 15% a cell beyond to the faces.
-        let stretched = |lo: f64, hi: f64, fine_lo: f64, fine_hi: f64| {
-            let mut lines = vec![fine_lo];
-            let mut x = fine_lo;
-            while x < fine_hi {
-                x = (x + h).min(fine_hi);
-                lines.push(x);
-            }
-            let (mut step, mut x) = (h, fine_hi);
-            while x < hi {
-                step *= growth;
-                x = (x + step).min(hi);
-                lines.push(x);
-            }
-            let (mut step, mut x) = (h, fine_lo);
-            let mut before = Vec::new();
-            while x > lo {
-                step *= growth;
-                x = (x - step).max(lo);
-                before.push(x);
-            }
-            before.reverse();
-            before.extend(lines);
-            Axis::new(before)
-        };
-        // The box holds a 6 m cable streaming at up to 45° from any tow point.
-        let x = stretched(-LENGTH - 7.0, 0.6, -LENGTH - 1.5, 0.1);
-        // Symmetric about y = 0 (a line on the centreplane), so that a mirror-symmetric state
-        // fills half of it.
-        let y = {
-            let half = stretched(-3.0, 3.0, 0.0, 0.35).lines.into_iter().filter(|&y| y >= 0.0);
-            let mut lines: Vec<f64> = half.clone().filter(|&y| y > 0.0).map(|y| -y).collect();
-            lines.reverse();
-            lines.extend(half);
-            Axis::new(lines)
-        };
-        let z = stretched(-3.0, 5.0, -0.35, 0.55);
+        let (x, y, z) = grid_axes(h, growth);
         if self.mirror_symmetric {
             GridField::from_fn_mirrored_y(x, y, z, f)
         } else {
             GridField::from_fn(x, y, z, f)
         }
     }
+}
+
+/// The axes of the model's grid of spacing `h`: spacing h within 0.35 m of the axis (to 0.55 m
+/// above it, over the sail) along the hull and 1.5 m of wake, growing by `growth` a cell beyond
+/// to the faces. They depend on `h` and `growth` only, so that every state's grid has the same
+/// nodes as the unit-motion grids ([`unit_potentials`]).
+fn grid_axes(h: f64, growth: f64) -> (Axis, Axis, Axis) {
+    let stretched = |lo: f64, hi: f64, fine_lo: f64, fine_hi: f64| {
+        let mut lines = vec![fine_lo];
+        let mut x = fine_lo;
+        while x < fine_hi {
+            x = (x + h).min(fine_hi);
+            lines.push(x);
+        }
+        let (mut step, mut x) = (h, fine_hi);
+        while x < hi {
+            step *= growth;
+            x = (x + step).min(hi);
+            lines.push(x);
+        }
+        let (mut step, mut x) = (h, fine_lo);
+        let mut before = Vec::new();
+        while x > lo {
+            step *= growth;
+            x = (x - step).max(lo);
+            before.push(x);
+        }
+        before.reverse();
+        before.extend(lines);
+        Axis::new(before)
+    };
+    // The box holds a 6 m cable streaming at up to 45° from any tow point.
+    let x = stretched(-LENGTH - 7.0, 0.6, -LENGTH - 1.5, 0.1);
+    // Symmetric about y = 0 (a line on the centreplane), so that a mirror-symmetric field fills
+    // half of it. ±6.5 m: in the tightest turns a 6 m cable swings 40° to the side (its end at
+    // 3.6 m from the centreplane at 12° rudder), and the cells out there are 1 m wide.
+    let y = {
+        let half = stretched(-6.5, 6.5, 0.0, 0.35).lines.into_iter().filter(|&y| y >= 0.0);
+        let mut lines: Vec<f64> = half.clone().filter(|&y| y > 0.0).map(|y| -y).collect();
+        lines.reverse();
+        lines.extend(half);
+        Axis::new(lines)
+    };
+    let z = stretched(-3.0, 5.0, -0.35, 0.55);
+    (x, y, z)
+}
+
+/// A unit-motion grid's key: AFF-8 (true) or AFF-1, the spacing's bits, the motion component
+/// (0–2 the velocity u, v, w in m/s, 3–5 the rates p, q, r in rad/s, body frame).
+type UnitKey = (bool, u64, usize);
+
+/// The potential part of the grid for `motion` (u, v, w, p, q, r): the potential flow is
+/// linear in the body's motion (Kirchhoff; the onset, the panel strengths and the near-wall
+/// blend all are), so a state's potential velocity at a node is Σ motionᵢ · (unit motion i's).
+/// Each unit motion's grid is computed once per process, for the vehicle and spacing, on half
+/// the grid: the body is symmetric about y = 0, so the flow of u, w and q is even under the
+/// mirror and that of v, p and r odd ([`Parity`]). Returns the (coefficient, grid) pairs of
+/// the nonzero components. Every state's grid then costs a sum per node instead of a treecode
+/// evaluation: a study of ten conditions computes four unit grids instead of ten potentials.
+fn unit_potentials(
+    body: &Arc<PanelBody>,
+    appended: bool,
+    h: f64,
+    motion: &[f64; 6],
+    surface: &Arc<SuboffSurface>,
+) -> Result<Vec<(f64, Arc<GridField>)>, SuboffFlowError> {
+    #[allow(clippy::type_complexity)]
+    static SLOTS: Mutex<Vec<(UnitKey, Arc<Mutex<Option<Arc<GridField>>>>)>> = Mutex::new(Vec::new());
+    let mut out = Vec::new();
+    for (c, &coef) in motion.iter().enumerate() {
+        if coef == 0.0 {
+            continue;
+        }
+        let key = (appended, h.to_bits(), c);
+        let slot = {
+            let mut slots = SLOTS.lock().unwrap_or_else(|e| e.into_inner());
+            match slots.iter().find(|(k, _)| *k == key) {
+                Some((_, s)) => Arc::clone(s),
+                None => {
+                    let s = Arc::new(Mutex::new(None));
+                    slots.push((key, Arc::clone(&s)));
+                    s
+                }
+            }
+        };
+        // Another build may be computing this one: its slot's lock makes this wait for it.
+        let (grid, _) = once_per_process(&slot, || {
+            let mut unit = [0.0; 6];
+            unit[c] = 1.0;
+            let solution = body.solution(Vec3::new(unit[0], unit[1], unit[2]), Vec3::new(unit[3], unit[4], unit[5]));
+            let parity = if matches!(c, 1 | 3 | 5) { Parity::Odd } else { Parity::Even };
+            let (x, y, z) = grid_axes(h, 1.15);
+            let inside = |p: &Vec3| {
+                let s = -p.x;
+                let rho2 = p.y * p.y + p.z * p.z;
+                (s > 0.0 && s < LENGTH && rho2 < hull::radius(s).powi(2)) || surface.query_within(p, 0.0).is_some_and(|q| q.distance < 0.0)
+            };
+            Ok(GridField::from_fn_mirrored_y_with(parity, x, y, z, |points, values| {
+                let outside: Vec<usize> = (0..points.len()).filter(|&k| !inside(&points[k])).collect();
+                let pts: Vec<Vec3> = outside.iter().map(|&k| points[k]).collect();
+                let mut pot = vec![Vec3::zeros(); pts.len()];
+                values.fill(Vec3::zeros());
+                if solution.velocities(&pts, &mut pot).is_ok() {
+                    for (j, &k) in outside.iter().enumerate() {
+                        values[k] = pot[j];
+                    }
+                } else {
+                    for &k in &outside {
+                        values[k] = solution.velocity_fast(points[k]);
+                    }
+                }
+            }))
+        })?;
+        out.push((coef, grid));
+    }
+    Ok(out)
 }
 
 /// Arc length of the meridian at station `x`, by linear interpolation in the layer's stations.
