@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The Python package's tests (docs/python.md): builds the command line they compare with,
-# installs the package with `pip install .` into a virtual environment (target/py-venv) with
-# pytest, pandas and dask[distributed] from PyPI, and runs pytest on python/tests.
+# makes a virtual environment (target/py-venv) with maturin, pytest, pandas and
+# dask[distributed] from PyPI, installs the package into it with `pip install .` (built by
+# that maturin), and runs pytest on python/tests.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY="${PYTHON:-python3}"
@@ -12,6 +13,6 @@ if [ ! -x "$VENV/bin/python" ]; then
   "$PY" -m venv "$VENV"
 fi
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
-"$VENV/bin/python" -m pip install --quiet pytest pandas "dask[distributed]"
-"$VENV/bin/python" -m pip install --quiet --force-reinstall --no-deps .
+"$VENV/bin/python" -m pip install --quiet "maturin>=1.5,<2" numpy pytest pandas "dask[distributed]"
+"$VENV/bin/python" -m pip install --quiet --no-build-isolation --force-reinstall --no-deps .
 "$VENV/bin/python" -m pytest -q "$@"
