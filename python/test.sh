@@ -6,12 +6,13 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 PY="${PYTHON:-python3}"
-VENV="${TOWLINE_VENV:-target/py-venv}"
+VENV="${TOWLINE_VENV:-$PWD/target/py-venv}"
 cargo build --release -p towline --quiet
 export TOWLINE_BIN="$PWD/target/release/towline"
 if [ ! -x "$VENV/bin/python" ]; then
   "$PY" -m venv "$VENV"
 fi
+export PATH="$VENV/bin:$PATH"   # the venv's maturin builds the package
 "$VENV/bin/python" -m pip install --quiet --upgrade pip
 "$VENV/bin/python" -m pip install --quiet "maturin>=1.5,<2" numpy pytest pandas "dask[distributed]"
 "$VENV/bin/python" -m pip install --quiet --no-build-isolation --force-reinstall --no-deps .
