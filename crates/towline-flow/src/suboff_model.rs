@@ -647,22 +647,25 @@ impl SuboffFlow {
         let field = grid(h, 1.15, &|points, out| {
             // The potential part composed from the unit-motion grids at each node (the same
             // axes: a node's index in them), then the corrections.
-            let (mut potential_t, mut corrections_t) = (0u64, 0u64);
-            for (p, o) in points.iter().zip(out.iter_mut()) {
-                let t0 = Instant::now();
-                if self.inside(p) {
-                    *o = Vec3::zeros();
-                    continue;
-                }
-                let pot = match units.first().and_then(|(_, g)| g.node_index(p)) {
-                    Some(n) => units.iter().fold(Vec3::zeros(), |acc, (c, g)| acc + g.node_value(n) * *c),
-                    None => self.potential.velocity_fast(*p),
+            let t0 = Instant::now();
+            // None inside the vehicle.
+            let potential: Vec<Option<Vec3>> = points
+                .iter()
+                .map(|p| {
+                    (!self.inside(p)).then(|| match units.first().and_then(|(_, g)| g.node_index(p)) {
+                        Some(n) => units.iter().fold(Vec3::zeros(), |acc, (c, g)| acc + g.node_value(n) * *c),
+                        None => self.potential.velocity_fast(*p),
+                    })
+                })
+                .collect();
+            let t1 = Instant::now();
+            for ((p, o), pot) in points.iter().zip(out.iter_mut()).zip(potential) {
+                *o = match pot {
+                    Some(pot) => self.corrected_with(p, pot + vortex_at(p)),
+                    None => Vec3::zeros(),
                 };
-                let t1 = Instant::now();
-                *o = self.corrected_with(p, pot + vortex_at(p));
-                potential_t += (t1 - t0).as_nanos() as u64;
-                corrections_t += t1.elapsed().as_nanos() as u64;
             }
+            let (potential_t, corrections_t) = ((t1 - t0).as_nanos() as u64, t1.elapsed().as_nanos() as u64);
             potential_ns.fetch_add(potential_t, Relaxed);
             corrections_ns.fetch_add(corrections_t, Relaxed);
         });
