@@ -66,8 +66,9 @@ pub struct Sample {
     pub point: Vec3,
     /// Velocity relative to the body, body frame, m/s (zero inside the vehicle).
     pub velocity: Vec3,
-    /// Pressure coefficient: the built-in model's static pressure, else 1 − |u|²/U∞² (steady
-    /// Bernoulli in the body frame) of the sampled velocity.
+    /// Pressure coefficient: the built-in model's static pressure, an imported case's pressure
+    /// field where it has one, else 1 − |u|²/U∞² (steady Bernoulli in the body frame) of the
+    /// sampled velocity.
     pub cp: f64,
     /// Whether the point is inside the vehicle.
     pub inside: bool,
@@ -101,11 +102,16 @@ impl RelativeFlow {
 
     /// Pressure coefficient at `p` where the flow there is `u`: with the built-in model its static
     /// pressure ([`towline_flow::suboff_model::SuboffFlow::pressure_coefficient`]; meaningful in
-    /// boundary layers and wakes), otherwise from steady Bernoulli on `u` ([`Self::cp`]).
+    /// boundary layers and wakes); for an imported case with a pressure field, that field's
+    /// kinematic pressure over ½U∞² (against the case's reference, p = 0 in the far field for
+    /// the cases towline writes); otherwise from steady Bernoulli on `u` ([`Self::cp`]).
     pub fn pressure_coefficient(&self, p: &Vec3, u: &Vec3) -> f64 {
-        match &self.suboff {
-            Some(f) => f.pressure_coefficient(p),
-            None => self.cp(u),
+        if let Some(f) = &self.suboff {
+            return f.pressure_coefficient(p);
+        }
+        match self.imported.iter().find_map(|f| f.pressure(p)) {
+            Some(kinematic) if self.speed > 0.0 => kinematic / (0.5 * self.speed * self.speed),
+            _ => self.cp(u),
         }
     }
 

@@ -196,6 +196,7 @@ fn main() {
         Loaded {
             dataset: Dataset::Mesh { mesh: m.clone(), at: Location::Points, values: m.points.iter().map(field).collect(), boundary: None },
             info: info.clone(),
+            pressure: None,
         },
         &ImportOptions::default(),
         onset.clone(),
@@ -206,7 +207,7 @@ fn main() {
 
     let t = Instant::now();
     let cloud = ImportedField::from_loaded(
-        Loaded { dataset: Dataset::Cloud { points: g.cell_centres.clone(), values: cell_u.clone() }, info: info.clone() },
+        Loaded { dataset: Dataset::Cloud { points: g.cell_centres.clone(), values: cell_u.clone() }, info: info.clone(), pressure: None },
         &ImportOptions::default(),
         onset.clone(),
     )
@@ -225,7 +226,7 @@ fn main() {
         }
     }
     let grid = ImportedField::from_loaded(
-        Loaded { dataset: Dataset::Rectilinear { lines, at: Location::Points, values: gv }, info },
+        Loaded { dataset: Dataset::Rectilinear { lines, at: Location::Points, values: gv }, info, pressure: None },
         &ImportOptions::default(),
         onset,
     )

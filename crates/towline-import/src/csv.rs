@@ -205,6 +205,7 @@ pub fn parse_csv(path: &Path, text: &str) -> Result<Loaded> {
     Ok(Loaded {
         dataset: Dataset::Cloud { points, values },
         info: SourceInfo { path: path.into(), format: "CSV point cloud".into(), field: "u,v,w".into(), time: None },
+        pressure: None,
     })
 }
 

@@ -185,4 +185,7 @@ pub struct Loaded {
     pub dataset: Dataset,
     /// Where they came from.
     pub info: SourceInfo,
+    /// The kinematic pressure p/ρ (m²/s², as incompressible OpenFOAM solvers write it) at the
+    /// dataset's cells, where the source has it (an OpenFOAM case's `p` beside `U`).
+    pub pressure: Option<Vec<f64>>,
 }

@@ -169,6 +169,9 @@ impl Interpolant {
 /// stream outside its data and a count of the samples that needed it.
 pub struct ImportedField {
     interp: Interpolant,
+    /// The kinematic pressure's interpolant (least squares on the cells, the value in x), when
+    /// the source has a pressure field.
+    pressure: Option<Interpolant>,
     fallback: Arc<dyn BodyField>,
     outside: AtomicU64,
     info: FieldInfo,
@@ -216,7 +219,7 @@ impl ImportedField {
     /// Places data already read (by one of the readers, or built in code) in the body frame and
     /// prepares it for sampling.
     pub fn from_loaded(loaded: Loaded, options: &ImportOptions, fallback: Arc<dyn BodyField>) -> Result<Self> {
-        let Loaded { dataset, info } = loaded;
+        let Loaded { dataset, info, pressure } = loaded;
         options.frame.validate()?;
         dataset.check().map_err(|m| ImportError::invalid(&info.path, m))?;
         let c = &options.cloud;
@@ -227,9 +230,15 @@ impl ImportedField {
             )));
         }
         let layout = dataset.describe();
+        let pressure = match (&dataset, pressure) {
+            (Dataset::Mesh { mesh, at: Location::Cells, .. }, Some(p)) if p.len() == mesh.n_cells => {
+                Some(place_pressure(mesh, &p, &options.frame).map_err(|m| ImportError::invalid(&info.path, m))?)
+            }
+            _ => None,
+        };
         let interp = place(dataset, options, fallback.as_ref()).map_err(|m| ImportError::invalid(&info.path, m))?;
         let info = FieldInfo { source: info, layout, scheme: interp.scheme(), bounds: interp.bounds(), frame: options.frame };
-        Ok(Self { interp, fallback, outside: AtomicU64::new(0), info })
+        Ok(Self { interp, pressure, fallback, outside: AtomicU64::new(0), info })
     }
 
     /// The interpolated velocity at body-frame point `p` (m), or `None` outside the data. Does not
@@ -237,6 +246,18 @@ impl ImportedField {
     #[inline]
     pub fn sample(&self, p: &Vec3) -> Option<Vec3> {
         self.interp.sample(p)
+    }
+
+    /// The kinematic pressure p/ρ (m²/s², the case's own reference) interpolated at body-frame
+    /// point `x` (m), or `None` outside the data or when the source has no pressure field.
+    #[inline]
+    pub fn pressure(&self, x: &Vec3) -> Option<f64> {
+        self.pressure.as_ref().and_then(|i| i.sample(x)).map(|v| v.x)
+    }
+
+    /// Whether the source carried a pressure field.
+    pub fn has_pressure(&self) -> bool {
+        self.pressure.is_some()
     }
 
     /// Whether `p` lies inside the data.
@@ -277,6 +298,26 @@ impl BodyField for ImportedField {
             }
         }
     }
+}
+
+/// The pressure at the cells of `mesh` (in the file's frame) mapped into the body frame, with a
+/// least-squares cell interpolant: a scalar needs no rotation, so it rides in the x component
+/// of the vector interpolants. Boundaries take the adjacent cell's gradient (zero-gradient
+/// walls, as simpleFoam's `p` has them).
+fn place_pressure(mesh: &crate::mesh::PolyMesh, p: &[f64], frame: &FrameConvention) -> std::result::Result<Interpolant, String> {
+    if let Some(k) = p.iter().position(|v| !v.is_finite()) {
+        return Err(format!("p: cell {k} holds {}: every pressure must be a finite number", p[k]));
+    }
+    let mut mesh = mesh.clone();
+    if !frame.is_identity() {
+        mesh.map_points(|x| frame.position_to_body(x));
+        if frame.rotation().determinant() < 0.0 {
+            mesh.flip_faces();
+        }
+    }
+    let geometry = MeshGeometry::new(&mesh);
+    let values = p.iter().map(|&v| Vec3::new(v, 0.0, 0.0)).collect();
+    Ok(Interpolant::Cells(CellInterpolant::new(&mesh, &geometry, values)))
 }
 
 /// Maps `dataset` into the body frame and builds its interpolant.

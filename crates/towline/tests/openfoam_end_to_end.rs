@@ -106,6 +106,16 @@ fn openfoam_case_is_generated_solved_imported_and_towed_in() {
     let stern_wake = field.sample(&Vec3::new(-4.356 - 0.6, 0.0, 0.2)).unwrap();
     println!("stern wake {stern_wake:?}");
     assert!(-stern_wake.x < 0.97 * u_inf, "hull wake deficit");
+    // The case's kinematic pressure, read beside U: free-stream pressure (0, the case's
+    // reference) far away, and a stagnation pressure rising towards ½U∞² ahead of the nose.
+    assert!(field.has_pressure(), "p was not read");
+    let cp = |x: Vec3| field.pressure(&x).expect("inside the domain") / (0.5 * u_inf * u_inf);
+    let cp_far = cp(Vec3::new(-2.0, 2.5, 2.5));
+    let cp_nose = (1..=5).map(|k| cp(Vec3::new(0.01 * k as f64, 0.0, 0.0))).fold(f64::MIN, f64::max);
+    println!("cp far away {cp_far:.3}, ahead of the nose up to {cp_nose:.3}");
+    assert!(cp_far.abs() < 0.05, "far-field cp {cp_far}");
+    // 20 000 cells and 100 iterations overshoot the stagnation value by several per cent.
+    assert!(cp_nose > 0.5 && cp_nose < 1.15, "stagnation cp {cp_nose}");
 
     // 4. The paper's cable in the OpenFOAM flow, against the same cable in the built-in model.
     let run = root.join("run");
@@ -133,5 +143,19 @@ fn openfoam_case_is_generated_solved_imported_and_towed_in() {
     let r = f["resistance"].as_f64().unwrap();
     assert!(r > 100.0 && r < 600.0, "resistance {r}");
     assert!((f["friction"].as_f64().unwrap() + f["pressure"].as_f64().unwrap() - r).abs() < 1e-6 * r);
+    // `towline flow sample` gives the case's pressure as cp, not Bernoulli of the velocity.
+    let points = root.join("p.csv");
+    let at = [Vec3::new(0.02, 0.0, 0.0), Vec3::new(-2.0, 2.5, 2.5), Vec3::new(-1.35, 0.0, 0.36)];
+    std::fs::write(&points, at.iter().fold(String::from("x,y,z\n"), |t, p| t + &format!("{},{},{}\n", p.x, p.y, p.z))).unwrap();
+    let sampled = root.join("v.csv");
+    let o = towline(&["flow", "sample", sc.to_str().unwrap(), "--points", points.to_str().unwrap(), "--out", sampled.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&sampled).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    let k = header.iter().position(|h| *h == "cp").unwrap();
+    for (line, p) in text.lines().skip(1).zip(&at) {
+        let got: f64 = line.split(',').nth(k).unwrap().parse().unwrap();
+        assert!((got - cp(*p)).abs() < 1e-9, "{p:?}: flow sample cp {got}, the case's p gives {}", cp(*p));
+    }
     std::fs::remove_dir_all(&root).unwrap();
 }

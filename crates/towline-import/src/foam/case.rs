@@ -10,7 +10,7 @@
 
 use super::boundary::face_conditions;
 use super::decomposed::{merge_processors, ProcessorPart};
-use super::field::read_vector_field_file;
+use super::field::{read_scalar_field, read_vector_field_file};
 use super::polymesh::{read_polymesh, FoamMesh};
 use crate::dataset::{BoundaryValue, Dataset, Loaded, Location, SourceInfo};
 use crate::error::{ImportError, Result};
@@ -97,7 +97,10 @@ fn mesh_dir(root: &Path, time: &str) -> PathBuf {
     }
 }
 
-type Part = (FoamMesh, Vec<towline_core::Vec3>, Vec<BoundaryValue>);
+type Part = (FoamMesh, Vec<towline_core::Vec3>, Vec<BoundaryValue>, Option<Vec<f64>>);
+
+/// The kinematic pressure field read beside the velocity (simpleFoam's `p`, m²/s²).
+pub const PRESSURE_FIELD: &str = "p";
 
 fn read_part(root: &Path, time: &str, field: &str) -> Result<Part> {
     let mesh = read_polymesh(&mesh_dir(root, time))?;
@@ -105,7 +108,12 @@ fn read_part(root: &Path, time: &str, field: &str) -> Result<Part> {
     let file = read_vector_field_file(&path)?;
     let values = file.internal.expand(mesh.mesh.n_cells, &path)?;
     let boundary = face_conditions(&mesh, &file.boundary, &path)?;
-    Ok((mesh, values, boundary))
+    // The pressure where the time directory has it; a file that is there but cannot be read is
+    // an error like any other, naming it.
+    let p_path = root.join(time).join(PRESSURE_FIELD);
+    let pressure =
+        if super::polymesh::file_exists(&p_path) { Some(read_scalar_field(&p_path)?.expand(mesh.mesh.n_cells, &p_path)?) } else { None };
+    Ok((mesh, values, boundary, pressure))
 }
 
 fn listing(times: &[(f64, String)]) -> String {
@@ -140,11 +148,12 @@ pub fn read_case(case: &Path, sel: &TimeSelection, field: &str) -> Result<Loaded
         TimeSelection::Named(_) => select_time(&with_field, sel),
     };
     if let Some(time) = reconstructed {
-        let (mesh, values, boundary) = read_part(case, &time, field)?;
+        let (mesh, values, boundary, pressure) = read_part(case, &time, field)?;
         let format = format!("OpenFOAM case ({})", if mesh.binary { "binary" } else { "ascii" });
         return Ok(Loaded {
             dataset: Dataset::Mesh { mesh: mesh.mesh, at: Location::Cells, values, boundary: Some(boundary) },
             info: SourceInfo { path: case.to_path_buf(), format, field: field.into(), time: Some(time) },
+            pressure,
         });
     }
     if procs.is_empty() {
@@ -167,17 +176,23 @@ pub fn read_case(case: &Path, sel: &TimeSelection, field: &str) -> Result<Loaded
         )
     })?;
     let mut parts = Vec::with_capacity(procs.len());
+    let mut pressures = Vec::with_capacity(procs.len());
     let mut binary = false;
     for (n, dir) in &procs {
-        let (mesh, values, boundary) = read_part(dir, &time, field)?;
+        let (mesh, values, boundary, pressure) = read_part(dir, &time, field)?;
         binary |= mesh.binary;
         parts.push(ProcessorPart { proc: *n, mesh, values, boundary });
+        pressures.push(pressure);
     }
     let (mesh, values, boundary) = merge_processors(case, &parts)?;
+    // The merged mesh's cells are the processors' cells in processor order, so the pressure,
+    // where every processor has it, is theirs concatenated.
+    let pressure = pressures.into_iter().collect::<Option<Vec<Vec<f64>>>>().map(|v| v.concat());
     let format = format!("OpenFOAM decomposed case, {} processors ({})", parts.len(), if binary { "binary" } else { "ascii" });
     Ok(Loaded {
         dataset: Dataset::Mesh { mesh, at: Location::Cells, values, boundary: Some(boundary) },
         info: SourceInfo { path: case.to_path_buf(), format, field: field.into(), time: Some(time) },
+        pressure,
     })
 }
 

@@ -2,7 +2,8 @@
 //! writes): its `internalField`, either `uniform (x y z)` or `nonuniform List<vector>` in any
 //! list form (ASCII, binary, `N{...}`), and (with [`read_vector_field_file`]) its
 //! `boundaryField`: each patch entry's `type` and `value`, which the cellPoint interpolation
-//! needs at boundary points (see [`super::boundary`]).
+//! needs at boundary points (see [`super::boundary`]). And a `volScalarField`'s internal field
+//! ([`read_scalar_field`], for the kinematic pressure `p`).
 
 use super::lexer::{show, FoamReader, Token};
 use super::polymesh::read_bytes;
@@ -29,6 +30,71 @@ impl InternalField {
                 Err(ImportError::invalid(path, format!("internalField has {} values but the mesh has {n_cells} cells", v.len())))
             }
         }
+    }
+}
+
+/// A scalar internal field as stored.
+#[derive(Debug, Clone, PartialEq)]
+pub enum ScalarField {
+    /// `uniform x`: one value for every cell.
+    Uniform(f64),
+    /// One value per cell.
+    Values(Vec<f64>),
+}
+
+impl ScalarField {
+    /// The per-cell values of a mesh with `n_cells` cells; `path` names the file in the error.
+    pub fn expand(self, n_cells: usize, path: &Path) -> Result<Vec<f64>> {
+        match self {
+            ScalarField::Uniform(v) => Ok(vec![v; n_cells]),
+            ScalarField::Values(v) if v.len() == n_cells => Ok(v),
+            ScalarField::Values(v) => {
+                Err(ImportError::invalid(path, format!("internalField has {} values but the mesh has {n_cells} cells", v.len())))
+            }
+        }
+    }
+}
+
+/// Reads the internal field of the volScalarField file `path` (e.g. `292/p`); its
+/// `boundaryField` is not read.
+pub fn read_scalar_field(path: &Path) -> Result<ScalarField> {
+    let bytes = read_bytes(path)?;
+    let mut r = FoamReader::new(path, &bytes);
+    r.read_header()?;
+    let class = r.header.class().to_string();
+    if !class.is_empty() && class != "volScalarField" {
+        return Err(ImportError::parse(path, Location::Key("FoamFile.class".into()), format!("'{class}' is not a volScalarField")));
+    }
+    loop {
+        let key = match r.next_token()? {
+            None => return Err(ImportError::parse(path, Location::Key("internalField".into()), "missing")),
+            Some(Token::Word(w)) => w,
+            Some(t) => return Err(r.error(format!("expected a dictionary key, found {}", show(&t)))),
+        };
+        if key.starts_with('#') {
+            r.skip_line();
+            continue;
+        }
+        if key != "internalField" {
+            r.skip_entry()?;
+            continue;
+        }
+        let field = match r.expect_word("'uniform' or 'nonuniform'")? {
+            "uniform" => {
+                let w = r.expect_word("the uniform value of internalField")?;
+                ScalarField::Uniform(w.parse().map_err(|_| r.error(format!("expected a number in internalField, found '{w}'")))?)
+            }
+            "nonuniform" => {
+                let ty = r.expect_word("the list type")?;
+                if ty != "List<scalar>" {
+                    return Err(r.error(format!("internalField is a '{ty}', expected List<scalar>")));
+                }
+                ScalarField::Values(r.read_scalar_list("internalField")?)
+            }
+            other => return Err(r.error(format!("internalField must be 'uniform' or 'nonuniform', found '{other}'"))),
+        };
+        r.expect_punct(b';', "after internalField")?;
+        return Ok(field);
     }
 }
 

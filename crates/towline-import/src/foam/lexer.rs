@@ -464,6 +464,38 @@ impl<'a> FoamReader<'a> {
         }
     }
 
+    /// Reads a list of scalars (ASCII, binary, or `N{x}`).
+    pub fn read_scalar_list(&mut self, what: &str) -> Result<Vec<f64>> {
+        let (n, form) = self.list_start(what)?;
+        match (form, n) {
+            (ListForm::Uniform, Some(n)) => {
+                let v = self.expect_word(what)?;
+                let v = self.number(v, what)?;
+                self.expect_punct(b'}', &format!("closing the uniform {what}"))?;
+                Ok(vec![v; n])
+            }
+            (ListForm::Ascii, Some(n)) if self.header.binary => {
+                let sb = self.header.scalar_bytes;
+                let big = self.header.big_endian;
+                let block = self.binary_block(n, sb, what)?;
+                Ok(block.chunks_exact(sb).map(|c| decode_float(c, big)).collect())
+            }
+            _ => {
+                let mut out = Vec::with_capacity(n.unwrap_or(0).min(self.bytes.len() - self.pos));
+                loop {
+                    match self.next_token()? {
+                        None => return Err(self.truncated_list(what, n, out.len())),
+                        Some(Token::Punct(b')')) => break,
+                        Some(Token::Word(w)) => out.push(self.number(w, what)?),
+                        Some(t) => return Err(self.error(format!("expected a number in {what}, found {}", show(&t)))),
+                    }
+                }
+                check_count(self, n, out.len(), what)?;
+                Ok(out)
+            }
+        }
+    }
+
     /// Reads one ASCII vector `(x y z)`.
     pub fn read_vector(&mut self, what: &str) -> Result<Vec3> {
         self.expect_punct(b'(', &format!("opening a vector in {what}"))?;

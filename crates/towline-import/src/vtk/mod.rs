@@ -50,5 +50,6 @@ fn read_dataset(path: &Path, bytes: &[u8], field: &str, location: Option<Locatio
     Ok(Loaded {
         dataset,
         info: SourceInfo { path: path.to_path_buf(), format: format!("{format}, {where_} data"), field: array.name.clone(), time: None },
+        pressure: None,
     })
 }

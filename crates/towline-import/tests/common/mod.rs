@@ -197,6 +197,27 @@ pub fn write_vector_field(path: &Path, binary: bool, name: &str, values: &[Vec3]
     std::fs::write(path, b).unwrap();
 }
 
+/// Writes a volScalarField file (e.g. the kinematic pressure `p`), zero gradient on the walls.
+#[allow(dead_code)]
+pub fn write_scalar_field(path: &Path, binary: bool, name: &str, values: &[f64]) {
+    std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+    let mut b = header(binary, "volScalarField", "1", name, None).into_bytes();
+    b.extend_from_slice(b"dimensions      [0 2 -2 0 0 0 0];\n\ninternalField   nonuniform List<scalar> ");
+    b.extend_from_slice(format!("{}\n(", values.len()).as_bytes());
+    if binary {
+        for v in values {
+            b.extend_from_slice(&v.to_le_bytes());
+        }
+    } else {
+        b.push(b'\n');
+        for v in values {
+            b.extend_from_slice(format!("{v:e}\n").as_bytes());
+        }
+    }
+    b.extend_from_slice(b")\n;\n\nboundaryField\n{\n    walls\n    {\n        type            zeroGradient;\n    }\n}\n");
+    std::fs::write(path, b).unwrap();
+}
+
 /// Splits a mesh into internal faces and one boundary patch `walls`.
 fn split_faces(mesh: &PolyMesh) -> (Vec<(Vec<u32>, u32, u32)>, PatchOut) {
     let mut internal = Vec::new();
