@@ -11,44 +11,25 @@ use crate::error::{ImportError, Location, Result};
 use std::path::Path;
 use towline_core::Vec3;
 
-/// An internal field as stored.
+/// An internal field as stored: vectors (`U`) by default, or scalars ([`ScalarField`]).
 #[derive(Debug, Clone, PartialEq)]
-pub enum InternalField {
-    /// `uniform (x y z)`: one value for every cell.
-    Uniform(Vec3),
+pub enum InternalField<T = Vec3> {
+    /// `uniform value`: one value for every cell.
+    Uniform(T),
     /// One value per cell.
-    Values(Vec<Vec3>),
+    Values(Vec<T>),
 }
 
-impl InternalField {
+/// A scalar internal field as stored (`p`).
+pub type ScalarField = InternalField<f64>;
+
+impl<T: Clone> InternalField<T> {
     /// The per-cell values of a mesh with `n_cells` cells; `path` names the file in the error.
-    pub fn expand(self, n_cells: usize, path: &Path) -> Result<Vec<Vec3>> {
+    pub fn expand(self, n_cells: usize, path: &Path) -> Result<Vec<T>> {
         match self {
             InternalField::Uniform(v) => Ok(vec![v; n_cells]),
             InternalField::Values(v) if v.len() == n_cells => Ok(v),
             InternalField::Values(v) => {
-                Err(ImportError::invalid(path, format!("internalField has {} values but the mesh has {n_cells} cells", v.len())))
-            }
-        }
-    }
-}
-
-/// A scalar internal field as stored.
-#[derive(Debug, Clone, PartialEq)]
-pub enum ScalarField {
-    /// `uniform x`: one value for every cell.
-    Uniform(f64),
-    /// One value per cell.
-    Values(Vec<f64>),
-}
-
-impl ScalarField {
-    /// The per-cell values of a mesh with `n_cells` cells; `path` names the file in the error.
-    pub fn expand(self, n_cells: usize, path: &Path) -> Result<Vec<f64>> {
-        match self {
-            ScalarField::Uniform(v) => Ok(vec![v; n_cells]),
-            ScalarField::Values(v) if v.len() == n_cells => Ok(v),
-            ScalarField::Values(v) => {
                 Err(ImportError::invalid(path, format!("internalField has {} values but the mesh has {n_cells} cells", v.len())))
             }
         }
@@ -82,14 +63,14 @@ pub fn read_scalar_field(path: &Path) -> Result<ScalarField> {
         let field = match r.expect_word("'uniform' or 'nonuniform'")? {
             "uniform" => {
                 let w = r.expect_word("the uniform value of internalField")?;
-                ScalarField::Uniform(w.parse().map_err(|_| r.error(format!("expected a number in internalField, found '{w}'")))?)
+                InternalField::Uniform(w.parse().map_err(|_| r.error(format!("expected a number in internalField, found '{w}'")))?)
             }
             "nonuniform" => {
                 let ty = r.expect_word("the list type")?;
                 if ty != "List<scalar>" {
                     return Err(r.error(format!("internalField is a '{ty}', expected List<scalar>")));
                 }
-                ScalarField::Values(r.read_scalar_list("internalField")?)
+                InternalField::Values(r.read_scalar_list("internalField")?)
             }
             other => return Err(r.error(format!("internalField must be 'uniform' or 'nonuniform', found '{other}'"))),
         };

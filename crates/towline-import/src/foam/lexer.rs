@@ -434,51 +434,38 @@ impl<'a> FoamReader<'a> {
 
     /// Reads a list of labels.
     pub fn read_label_list(&mut self, what: &str) -> Result<Vec<i64>> {
-        let (n, form) = self.list_start(what)?;
-        match (form, n) {
-            (ListForm::Uniform, Some(n)) => {
-                let v = self.expect_word(what)?;
-                let v = self.label(v, what)?;
-                self.expect_punct(b'}', &format!("closing the uniform {what}"))?;
-                Ok(vec![v; n])
-            }
-            (ListForm::Ascii, Some(n)) if self.header.binary => {
-                let lb = self.header.label_bytes;
-                let big = self.header.big_endian;
-                let block = self.binary_block(n, lb, what)?;
-                Ok(block.chunks_exact(lb).map(|c| decode_int(c, big)).collect())
-            }
-            _ => {
-                let mut out = Vec::with_capacity(n.unwrap_or(0).min(self.bytes.len() - self.pos));
-                loop {
-                    match self.next_token()? {
-                        None => return Err(self.truncated_list(what, n, out.len())),
-                        Some(Token::Punct(b')')) => break,
-                        Some(Token::Word(w)) => out.push(self.label(w, what)?),
-                        Some(t) => return Err(self.error(format!("expected a label in {what}, found {}", show(&t)))),
-                    }
-                }
-                check_count(self, n, out.len(), what)?;
-                Ok(out)
-            }
-        }
+        let lb = self.header.label_bytes;
+        self.read_number_list(what, "a label", lb, decode_int, Self::label)
     }
 
-    /// Reads a list of scalars (ASCII, binary, or `N{x}`).
+    /// Reads a list of scalars.
     pub fn read_scalar_list(&mut self, what: &str) -> Result<Vec<f64>> {
+        let sb = self.header.scalar_bytes;
+        self.read_number_list(what, "a number", sb, decode_float, Self::number)
+    }
+
+    /// A list of single numbers in any form (`N{x}`, binary `N(<bytes>)` of `size`-byte
+    /// entries read by `decode`, or ASCII words read by `parse`); `kind` names an entry in errors.
+    fn read_number_list<T: Copy>(
+        &mut self,
+        what: &str,
+        kind: &str,
+        size: usize,
+        decode: fn(&[u8], bool) -> T,
+        parse: fn(&Self, &str, &str) -> Result<T>,
+    ) -> Result<Vec<T>> {
         let (n, form) = self.list_start(what)?;
         match (form, n) {
             (ListForm::Uniform, Some(n)) => {
                 let v = self.expect_word(what)?;
-                let v = self.number(v, what)?;
+                let v = parse(self, v, what)?;
                 self.expect_punct(b'}', &format!("closing the uniform {what}"))?;
                 Ok(vec![v; n])
             }
             (ListForm::Ascii, Some(n)) if self.header.binary => {
-                let sb = self.header.scalar_bytes;
                 let big = self.header.big_endian;
-                let block = self.binary_block(n, sb, what)?;
-                Ok(block.chunks_exact(sb).map(|c| decode_float(c, big)).collect())
+                let block = self.binary_block(n, size, what)?;
+                Ok(block.chunks_exact(size).map(|c| decode(c, big)).collect())
             }
             _ => {
                 let mut out = Vec::with_capacity(n.unwrap_or(0).min(self.bytes.len() - self.pos));
@@ -486,8 +473,8 @@ impl<'a> FoamReader<'a> {
                     match self.next_token()? {
                         None => return Err(self.truncated_list(what, n, out.len())),
                         Some(Token::Punct(b')')) => break,
-                        Some(Token::Word(w)) => out.push(self.number(w, what)?),
-                        Some(t) => return Err(self.error(format!("expected a number in {what}, found {}", show(&t)))),
+                        Some(Token::Word(w)) => out.push(parse(self, w, what)?),
+                        Some(t) => return Err(self.error(format!("expected {kind} in {what}, found {}", show(&t)))),
                     }
                 }
                 check_count(self, n, out.len(), what)?;
