@@ -45,6 +45,28 @@ impl Default for LineSet {
 pub const MAX_LINE_POINTS: usize = 1_000_000;
 
 impl LineSet {
+    /// The default set with the parts given replaced — `heights` (m above the hull top),
+    /// `from` (the start, keeping the default length), `to` (the end), `points` per line — and
+    /// checked ([`Self::check`]).
+    pub fn with(heights: Option<Vec<f64>>, from: Option<f64>, to: Option<f64>, points: Option<usize>) -> Result<Self, String> {
+        let mut set = Self::default();
+        if let Some(h) = heights {
+            set.heights = h;
+        }
+        if let Some(x) = from {
+            set.x_end = x + (set.x_end - set.x_start);
+            set.x_start = x;
+        }
+        if let Some(x) = to {
+            set.x_end = x;
+        }
+        if let Some(n) = points {
+            set.points = n;
+        }
+        set.check()?;
+        Ok(set)
+    }
+
     /// Checks the set: at least one finite height, at least two points per line and at most
     /// [`MAX_LINE_POINTS`] in all, a positive step, finite ends that differ.
     pub fn check(&self) -> Result<(), String> {

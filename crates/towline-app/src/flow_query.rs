@@ -42,6 +42,59 @@ pub fn sample_grid(
     (velocity, cp, inside)
 }
 
+/// A `flow export` checked and its destination staged: the grid, the format (`.vti` image
+/// data or `.vtu` unstructured grid, from the file name) and the encoding; nothing sampled yet.
+pub struct Export {
+    file: towline_io::output::OutputFile,
+    path: std::path::PathBuf,
+    grid: towline_io::output::Grid,
+    image: bool,
+    encoding: towline_io::output::VtkEncoding,
+}
+
+impl Export {
+    /// Checks the file name, the spacing `h` (m) and the destination (`force`: beside files
+    /// towline did not write; `inputs` are the files the export is made from, which it must not
+    /// overwrite); `ascii` writes the arrays as text instead of zlib-compressed binary.
+    pub fn prepare(out: &Path, h: f64, ascii: bool, force: bool, inputs: &[(&str, &Path)]) -> Result<Self> {
+        let ext = out.extension().and_then(|e| e.to_str()).unwrap_or("");
+        if ext != "vti" && ext != "vtu" {
+            return Err(AppError::Input(format!("--out {}: must end in .vti (image data) or .vtu (unstructured grid)", out.display())));
+        }
+        let image = ext == "vti";
+        let grid = export_grid(h)?;
+        let file = towline_io::output::OutputFile::prepare(out, force, towline_io::output::towline_vtk_xml, inputs)?;
+        let encoding = if ascii { towline_io::output::VtkEncoding::Ascii } else { towline_io::output::VtkEncoding::Zlib };
+        Ok(Self { file, path: out.to_path_buf(), grid, image, encoding })
+    }
+
+    /// What the destination check has to say.
+    pub fn notes(&self) -> &[String] {
+        self.file.notes()
+    }
+
+    /// The grid to be sampled.
+    pub fn grid(&self) -> &towline_io::output::Grid {
+        &self.grid
+    }
+
+    /// Samples `flow` on the grid ([`sample_grid`], `progress` hears each row's points), adds
+    /// the vorticity and writes the file.
+    pub fn write(mut self, flow: &RelativeFlow, progress: &(dyn Fn(u64) + Sync)) -> Result<std::path::PathBuf> {
+        use towline_io::output::{write_vti, write_vtu, GridData};
+        let (velocity, cp, inside) = sample_grid(flow, &self.grid, progress);
+        let vorticity = self.grid.vorticity(&velocity);
+        let data = GridData { velocity: &velocity, vorticity: &vorticity, cp: &cp, inside: &inside };
+        let written = if self.image {
+            write_vti(self.file.writer(), &self.grid, &data, self.encoding)
+        } else {
+            write_vtu(self.file.writer(), &self.grid, &data, self.encoding)
+        };
+        written.map_err(|e| AppError::Failed(format!("cannot write {}: {e}", self.path.display())))?;
+        Ok(self.file.commit()?)
+    }
+}
+
 /// The most grid points `flow export` samples (about 0.6 GB of VTK text at 5·10⁶).
 pub const MAX_EXPORT_POINTS: usize = 5_000_000;
 

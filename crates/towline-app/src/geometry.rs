@@ -2,6 +2,8 @@
 //! checked before any work (docs/outputs.md, "Limits").
 
 use crate::error::{AppError, Result};
+use std::path::Path;
+use towline_io::output::{towline_stl, OutputFile};
 use towline_vehicle::geometry::mesh::TriMesh;
 use towline_vehicle::geometry::suboff::triangulate::Resolution;
 use towline_vehicle::vehicle::VehicleModel;
@@ -39,4 +41,17 @@ pub fn stl(model: VehicleModel, n: usize) -> Result<(TriMesh, Vec<u8>)> {
     mesh.check_closed().map_err(|e| AppError::Failed(format!("the triangulation is not closed ({e:?}); please report this")))?;
     let bytes = mesh.to_binary_stl(&format!("towline {} body frame, m", model.name()));
     Ok((mesh, bytes))
+}
+
+/// Writes the surface of vehicle `name` at `resolution` as binary STL at `path`, atomically
+/// and under the results policy (`force`: beside files towline did not write); `notes` hears
+/// what the destination check has to say before the work. Returns the mesh.
+pub fn write_stl(name: &str, path: &Path, resolution: usize, force: bool, notes: &dyn Fn(&[String])) -> Result<TriMesh> {
+    let model = vehicle(name)?;
+    check_resolution(resolution)?;
+    let out = OutputFile::prepare(path, force, towline_stl, &[])?;
+    notes(out.notes());
+    let (mesh, bytes) = stl(model, resolution)?;
+    out.write_and_commit(&bytes)?;
+    Ok(mesh)
 }

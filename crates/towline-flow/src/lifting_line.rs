@@ -345,11 +345,6 @@ impl LiftingLines {
         self.loads.iter().flatten().fold(0.0f64, |m, l| m.max(l.gamma.abs()))
     }
 
-    /// How many straight filaments (finite and semi-infinite) make up the lines and images.
-    pub fn filament_count(&self) -> usize {
-        self.filaments.len()
-    }
-
     /// Velocity induced at `p` by the lumped lines and their images, m/s.
     pub fn velocity(&self, p: &Vec3) -> Vec3 {
         self.filaments.velocity(p)

@@ -574,12 +574,7 @@ impl SuboffFlow {
 
     /// Whether `p` lies inside the vehicle (cheap for the hull: ρ < r(s)).
     fn inside(&self, p: &Vec3) -> bool {
-        let s = -p.x;
-        let rho2 = p.y * p.y + p.z * p.z;
-        if s > 0.0 && s < LENGTH && rho2 < hull::radius(s).powi(2) {
-            return true;
-        }
-        self.surface.query_within(p, 0.0).is_some_and(|q| q.distance < 0.0)
+        inside_vehicle(&self.surface, p)
     }
 
     /// The model evaluated directly (no grid), relative to the body, body frame.
@@ -773,11 +768,7 @@ fn unit_potentials(
             let solution = body.solution(Vec3::new(unit[0], unit[1], unit[2]), Vec3::new(unit[3], unit[4], unit[5]));
             let parity = if matches!(c, 1 | 3 | 5) { Parity::Odd } else { Parity::Even };
             let (x, y, z) = grid_axes(h, 1.15);
-            let inside = |p: &Vec3| {
-                let s = -p.x;
-                let rho2 = p.y * p.y + p.z * p.z;
-                (s > 0.0 && s < LENGTH && rho2 < hull::radius(s).powi(2)) || surface.query_within(p, 0.0).is_some_and(|q| q.distance < 0.0)
-            };
+            let inside = |p: &Vec3| inside_vehicle(surface, p);
             Ok(GridField::from_fn_mirrored_y_with(parity, x, y, z, |points, values| {
                 let outside: Vec<usize> = (0..points.len()).filter(|&k| !inside(&points[k])).collect();
                 let pts: Vec<Vec3> = outside.iter().map(|&k| points[k]).collect();
@@ -797,6 +788,16 @@ fn unit_potentials(
         out.push((coef, grid));
     }
     Ok(out)
+}
+
+/// Whether `p` lies inside the vehicle whose surface is `surface` (cheap for the hull: ρ < r(s)).
+fn inside_vehicle(surface: &SuboffSurface, p: &Vec3) -> bool {
+    let s = -p.x;
+    let rho2 = p.y * p.y + p.z * p.z;
+    if s > 0.0 && s < LENGTH && rho2 < hull::radius(s).powi(2) {
+        return true;
+    }
+    surface.query_within(p, 0.0).is_some_and(|q| q.distance < 0.0)
 }
 
 /// Arc length of the meridian at station `x`, by linear interpolation in the layer's stations.

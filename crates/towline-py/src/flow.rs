@@ -83,21 +83,7 @@ pub fn flow_lines<'py>(
 ) -> PyResult<(Vec<String>, Bound<'py, PyBytes>, usize)> {
     use towline_app::flow_lines::{lines_csv, sample_lines, LineSet};
     let scenario = load(path.as_deref(), text.as_deref(), origin, &set)?;
-    let mut lines = LineSet::default();
-    if let Some(h) = heights {
-        lines.heights = h;
-    }
-    if let Some(x) = x_from {
-        lines.x_end = x + (lines.x_end - lines.x_start);
-        lines.x_start = x;
-    }
-    if let Some(x) = x_to {
-        lines.x_end = x;
-    }
-    if let Some(n) = points {
-        lines.points = n;
-    }
-    lines.check().map_err(|e| input(format!("heights/x_from/x_to/points: {e}")))?;
+    let lines = LineSet::with(heights, x_from, x_to, points).map_err(|e| input(format!("heights/x_from/x_to/points: {e}")))?;
     let csv = py.detach(|| {
         let flow = RelativeFlow::of(&scenario, &crate::cache::shared()).map_err(to_py)?;
         sample_lines(&flow, &lines).map(|p| lines_csv(&p)).map_err(input)

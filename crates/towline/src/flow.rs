@@ -7,10 +7,9 @@ use crate::progress::Progress;
 use crate::Failure;
 use std::fmt::Write;
 use towline_app::flow_lines::{lines_csv, lines_plot, sample_lines, LineSet};
-use towline_app::flow_query::{export_grid, forces as flow_forces, outside_warning, read_points, sample_grid, RelativeFlow};
+use towline_app::flow_query::{forces as flow_forces, outside_warning, read_points, Export, RelativeFlow};
 use towline_io::output::{
-    towline_flow_lines, towline_flow_lines_plot, towline_flow_sample, towline_vtk_xml, write_vti, write_vtu, GridData, OutputFile,
-    VtkEncoding, FLOW_LINES_PLOT_MARK, FLOW_SAMPLE_HEADER,
+    towline_flow_lines, towline_flow_lines_plot, towline_flow_sample, OutputFile, FLOW_LINES_PLOT_MARK, FLOW_SAMPLE_HEADER,
 };
 
 /// Runs a `flow` subcommand.
@@ -25,21 +24,9 @@ pub fn run(cmd: &FlowCommand) -> Result<(), Failure> {
 
 fn lines(a: &FlowLinesArgs) -> Result<(), Failure> {
     let s = load_scenario(Some(&a.scenario), &a.set)?;
-    let mut set = LineSet::default();
-    if !a.heights.is_empty() {
-        set.heights = a.heights.clone();
-    }
-    if let Some(x) = a.from {
-        set.x_end = x + (set.x_end - set.x_start);
-        set.x_start = x;
-    }
-    if let Some(x) = a.to {
-        set.x_end = x;
-    }
-    if let Some(n) = a.points {
-        set.points = n;
-    }
-    set.check().map_err(|e| Failure::BadInput(format!("--heights/--from/--to/--points: {e}")))?;
+    let heights = (!a.heights.is_empty()).then(|| a.heights.clone());
+    let set =
+        LineSet::with(heights, a.from, a.to, a.points).map_err(|e| Failure::BadInput(format!("--heights/--from/--to/--points: {e}")))?;
     // Both outputs are checked before the flow field is built.
     let out = OutputFile::prepare(&a.out, a.force, towline_flow_lines, &[("SCENARIO", &a.scenario)]).map_err(output_failure)?;
     say_notes(out.notes());
@@ -85,23 +72,14 @@ fn sample(a: &FlowSampleArgs) -> Result<(), Failure> {
 
 fn export(a: &FlowExportArgs) -> Result<(), Failure> {
     let s = load_scenario(Some(&a.scenario), &a.set)?;
-    let ext = a.out.extension().and_then(|e| e.to_str()).unwrap_or("");
-    if ext != "vti" && ext != "vtu" {
-        return Err(Failure::BadInput(format!("--out {}: must end in .vti (image data) or .vtu (unstructured grid)", a.out.display())));
-    }
-    let grid = export_grid(a.spacing).map_err(failure)?;
-    let mut out = OutputFile::prepare(&a.out, a.force, towline_vtk_xml, &[("SCENARIO", &a.scenario)]).map_err(output_failure)?;
-    say_notes(out.notes());
+    // The file name, the grid and the destination are checked before the flow field is built.
+    let export = Export::prepare(&a.out, a.spacing, a.ascii, a.force, &[("SCENARIO", &a.scenario)]).map_err(failure)?;
+    say_notes(export.notes());
     let flow = RelativeFlow::of(&s, &flow_cache()).map_err(failure)?;
+    let grid = *export.grid();
     let bar = Progress::count(grid.len() as u64, "sampling the flow", false);
-    let (velocity, cp, inside) = sample_grid(&flow, &grid, &|n| bar.advance(n));
+    export.write(&flow, &|n| bar.advance(n)).map_err(failure)?;
     bar.finish();
-    let vorticity = grid.vorticity(&velocity);
-    let data = GridData { velocity: &velocity, vorticity: &vorticity, cp: &cp, inside: &inside };
-    let enc = if a.ascii { VtkEncoding::Ascii } else { VtkEncoding::Zlib };
-    let written = if ext == "vti" { write_vti(out.writer(), &grid, &data, enc) } else { write_vtu(out.writer(), &grid, &data, enc) };
-    written.map_err(|e| Failure::RunFailed(format!("cannot write {}: {e}", a.out.display())))?;
-    out.commit().map_err(output_failure)?;
     println!("{}: {} × {} × {} points at {} m spacing", a.out.display(), grid.nx, grid.ny, grid.nz, grid.h);
     Ok(())
 }

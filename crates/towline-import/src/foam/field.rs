@@ -39,45 +39,30 @@ impl<T: Clone> InternalField<T> {
 /// Reads the internal field of the volScalarField file `path` (e.g. `292/p`); its
 /// `boundaryField` is not read.
 pub fn read_scalar_field(path: &Path) -> Result<ScalarField> {
-    let bytes = read_bytes(path)?;
-    let mut r = FoamReader::new(path, &bytes);
-    r.read_header()?;
-    let class = r.header.class().to_string();
-    if !class.is_empty() && class != "volScalarField" {
-        return Err(ImportError::parse(path, Location::Key("FoamFile.class".into()), format!("'{class}' is not a volScalarField")));
-    }
-    loop {
-        let key = match r.next_token()? {
-            None => return Err(ImportError::parse(path, Location::Key("internalField".into()), "missing")),
-            Some(Token::Word(w)) => w,
-            Some(t) => return Err(r.error(format!("expected a dictionary key, found {}", show(&t)))),
-        };
-        if key.starts_with('#') {
-            r.skip_line();
-            continue;
-        }
-        if key != "internalField" {
-            r.skip_entry()?;
-            continue;
-        }
-        let field = match r.expect_word("'uniform' or 'nonuniform'")? {
-            "uniform" => {
-                let w = r.expect_word("the uniform value of internalField")?;
-                InternalField::Uniform(w.parse().map_err(|_| r.error(format!("expected a number in internalField, found '{w}'")))?)
-            }
-            "nonuniform" => {
-                let ty = r.expect_word("the list type")?;
-                if ty != "List<scalar>" {
-                    return Err(r.error(format!("internalField is a '{ty}', expected List<scalar>")));
-                }
-                InternalField::Values(r.read_scalar_list("internalField")?)
-            }
-            other => return Err(r.error(format!("internalField must be 'uniform' or 'nonuniform', found '{other}'"))),
-        };
-        r.expect_punct(b';', "after internalField")?;
-        return Ok(field);
-    }
+    Ok(read_file(path, &SCALAR, false)?.0)
 }
+
+/// How one kind of field is read: its `FoamFile` class, its `nonuniform` list type, and the
+/// readers of one value (`uniform`) and of a list.
+struct ValueKind<T> {
+    class: &'static str,
+    list: &'static str,
+    one: for<'a> fn(&mut FoamReader<'a>, &str) -> Result<T>,
+    many: for<'a> fn(&mut FoamReader<'a>, &str) -> Result<Vec<T>>,
+}
+
+const VECTOR: ValueKind<Vec3> = ValueKind {
+    class: "volVectorField",
+    list: "List<vector>",
+    one: |r, what| r.read_vector(what),
+    many: |r, what| r.read_vector_list(what),
+};
+const SCALAR: ValueKind<f64> = ValueKind {
+    class: "volScalarField",
+    list: "List<scalar>",
+    one: |r, what| r.read_scalar(what),
+    many: |r, what| r.read_scalar_list(what),
+};
 
 /// One entry of a field's `boundaryField`.
 #[derive(Debug, Clone, PartialEq)]
@@ -113,12 +98,19 @@ pub fn read_vector_field_file(path: &Path) -> Result<VectorFieldFile> {
 }
 
 fn read_field(path: &Path, with_boundary: bool) -> Result<VectorFieldFile> {
+    let (internal, boundary) = read_file(path, &VECTOR, with_boundary)?;
+    Ok(VectorFieldFile { internal, boundary })
+}
+
+/// A field file of `kind`: its internal field and (with `with_boundary`) its `boundaryField`
+/// entries.
+fn read_file<T>(path: &Path, kind: &ValueKind<T>, with_boundary: bool) -> Result<(InternalField<T>, Vec<PatchField>)> {
     let bytes = read_bytes(path)?;
     let mut r = FoamReader::new(path, &bytes);
     r.read_header()?;
     let class = r.header.class().to_string();
-    if !class.is_empty() && class != "volVectorField" {
-        return Err(ImportError::parse(path, Location::Key("FoamFile.class".into()), format!("'{class}' is not a volVectorField")));
+    if !class.is_empty() && class != kind.class {
+        return Err(ImportError::parse(path, Location::Key("FoamFile.class".into()), format!("'{class}' is not a {}", kind.class)));
     }
     let mut internal = None;
     let mut boundary = Vec::new();
@@ -143,15 +135,14 @@ fn read_field(path: &Path, with_boundary: bool) -> Result<VectorFieldFile> {
             r.skip_entry()?;
             continue;
         }
-        let kind = r.expect_word("'uniform' or 'nonuniform'")?;
-        let field = match kind {
-            "uniform" => InternalField::Uniform(r.read_vector("internalField")?),
+        let field = match r.expect_word("'uniform' or 'nonuniform'")? {
+            "uniform" => InternalField::Uniform((kind.one)(&mut r, "internalField")?),
             "nonuniform" => {
                 let ty = r.expect_word("the list type")?;
-                if ty != "List<vector>" {
-                    return Err(r.error(format!("internalField is a '{ty}', expected List<vector>")));
+                if ty != kind.list {
+                    return Err(r.error(format!("internalField is a '{ty}', expected {}", kind.list)));
                 }
-                InternalField::Values(r.read_vector_list("internalField")?)
+                InternalField::Values((kind.many)(&mut r, "internalField")?)
             }
             other => return Err(r.error(format!("internalField must be 'uniform' or 'nonuniform', found '{other}'"))),
         };
@@ -162,7 +153,7 @@ fn read_field(path: &Path, with_boundary: bool) -> Result<VectorFieldFile> {
         }
     }
     let internal = internal.ok_or_else(|| ImportError::parse(path, Location::Key("internalField".into()), "missing"))?;
-    Ok(VectorFieldFile { internal, boundary })
+    Ok((internal, boundary))
 }
 
 /// Reads `{ name { type …; value …; … } … }` after the `boundaryField` keyword.

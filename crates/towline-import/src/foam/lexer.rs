@@ -483,6 +483,12 @@ impl<'a> FoamReader<'a> {
         }
     }
 
+    /// Reads one ASCII scalar.
+    pub fn read_scalar(&mut self, what: &str) -> Result<f64> {
+        let w = self.expect_word(what)?;
+        self.number(w, what)
+    }
+
     /// Reads one ASCII vector `(x y z)`.
     pub fn read_vector(&mut self, what: &str) -> Result<Vec3> {
         self.expect_punct(b'(', &format!("opening a vector in {what}"))?;
