@@ -21,17 +21,33 @@ pub fn foam_error(e: FoamError) -> AppError {
     }
 }
 
+/// How a scenario's OpenFOAM case is to be meshed and run (`towline foam case` options).
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct CaseOptions {
+    /// Target cell count. Default 250 000.
+    pub cells: usize,
+    /// MPI ranks the case is decomposed for. Default 1.
+    pub np: usize,
+    /// Solver iterations; `None` (default): the case's own (500, ended earlier by the residual
+    /// controls).
+    pub iterations: Option<usize>,
+    /// The MPI launcher (docs/openfoam.md "MPI"); `None` (default): `TOWLINE_MPIRUN`, else mpirun.
+    pub mpirun: Option<String>,
+    /// Mesh the whole domain even for a mirror-symmetric state, instead of meshing the half
+    /// y ≥ 0 and mirroring it (docs/openfoam.md "Symmetric meshes"). Default false.
+    pub full_mesh: bool,
+}
+
+impl Default for CaseOptions {
+    fn default() -> Self {
+        Self { cells: 250_000, np: 1, iterations: None, mpirun: None, full_mesh: false }
+    }
+}
+
 /// The case description of scenario `s`: the vehicle's body-frame state at t = 0, the water,
 /// and the propeller's thrust set as in the built-in model (T = R/(1 − t) with the built-in
-/// model's own resistance R, or ρ n² D⁴ K_T); `cells` target cells on `np` ranks.
-pub fn case_spec(
-    s: &Scenario,
-    cells: usize,
-    np: usize,
-    iterations: Option<usize>,
-    mpirun: Option<&str>,
-    cache: &FlowCache,
-) -> Result<CaseSpec> {
+/// model's own resistance R, or ρ n² D⁴ K_T); meshed and run as `o` says.
+pub fn case_spec(s: &Scenario, o: &CaseOptions, cache: &FlowCache) -> Result<CaseSpec> {
     let vehicle = match s.vehicle.model {
         VehicleModel::SuboffAff1 | VehicleModel::SuboffAff8 => s.vehicle.model,
         VehicleModel::None => {
@@ -53,7 +69,7 @@ pub fn case_spec(
         None
     };
     let mut controls = SolverControls::for_vehicle(vehicle);
-    if let Some(n) = iterations {
+    if let Some(n) = o.iterations {
         controls.iterations = n;
     }
     let spec = CaseSpec {
@@ -64,10 +80,11 @@ pub fn case_spec(
         density: s.environment.density,
         kinematic_viscosity: s.environment.kinematic_viscosity,
         propeller,
-        cells,
-        ranks: np.max(1),
+        cells: o.cells,
+        ranks: o.np.max(1),
         controls,
-        mpirun: mpirun.map(str::to_string),
+        mpirun: o.mpirun.clone(),
+        mirror: !o.full_mesh,
         ..CaseSpec::default()
     };
     spec.validate().map_err(|e| AppError::Input(format!("{}: {e}", s.origin("vehicle"))))?;

@@ -22,6 +22,9 @@ pub mod patches {
     pub const OUTLET: &str = "outlet";
     /// The four lateral far-field faces.
     pub const SIDES: &str = "sides";
+    /// The centreplane y = 0 of a mirrored mesh's half (a `symmetryPlane`); after `mirrorMesh`
+    /// its faces are inside the mesh and the patch is empty.
+    pub const CENTREPLANE: &str = "centreplane";
     /// All far-field patches.
     pub const FAR_FIELD: [&str; 3] = [INLET, OUTLET, SIDES];
 }
@@ -89,6 +92,16 @@ pub struct Design {
     pub probes: Vec<Probe>,
     /// Resolution of the vehicle STL.
     pub stl_resolution: Resolution,
+    /// Whether the mesh is built on the half y ≥ 0 and mirrored ([`CaseSpec::mirror`] and a
+    /// mirror-symmetric state, [`is_mirror_symmetric`]).
+    pub mirrored: bool,
+}
+
+/// Whether a body state (body-frame velocity and angular velocity) is mirror-symmetric about
+/// the centreplane y = 0 of the vehicle: no sideslip, no roll rate, no yaw rate. SUBOFF itself
+/// (hull, sail, the four fins undeflected) is symmetric about it.
+pub fn is_mirror_symmetric(velocity: &Vec3, angular_velocity: &Vec3) -> bool {
+    velocity.y == 0.0 && angular_velocity.x == 0.0 && angular_velocity.z == 0.0
 }
 
 impl Design {
@@ -99,7 +112,15 @@ impl Design {
         let domain = Domain::for_onset(&onset);
         let prop = spec.propeller.map(|p| (p.centre_x, p.diameter)).unwrap_or((crate::spec::Propeller::with_thrust(0.0).centre_x, 0.262));
         let t = templates(&onset, spec.vehicle, domain.min.x, Some(prop));
-        let mesh = plan(&domain, &t, wetted_area, spec.layers, spec.cells);
+        let mirrored = spec.mirror && is_mirror_symmetric(&spec.velocity, &spec.angular_velocity) && domain.min.y == -domain.max.y;
+        let mut mesh = plan(&domain, &t, wetted_area, spec.layers, spec.cells);
+        if mirrored && !mesh.divisions[1].is_multiple_of(2) {
+            // The centreplane must be a face of the background mesh: an even count across y
+            // (a symmetric domain's y = 0 is then on a face), one cell more if it was odd.
+            mesh.divisions[1] += 1;
+            let size = domain.size();
+            mesh.background_size = (0..3).map(|k| size[k] / mesh.divisions[k] as f64).sum::<f64>() / 3.0;
+        }
         let solver = if onset.is_rotating() { Solver::Srf } else { Solver::Simple };
         let speed = spec.velocity.norm();
         let k = spec.turbulence.k(speed);
@@ -129,6 +150,7 @@ impl Design {
             omega,
             disk,
             stl_resolution: Resolution::around(around),
+            mirrored,
         })
     }
 }

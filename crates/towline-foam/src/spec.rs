@@ -131,6 +131,13 @@ pub struct CaseSpec {
     /// The MPI launcher `Allrun` starts the solver with on `ranks` > 1 (`--mpirun CMD`;
     /// [`crate::launcher`]); `None`: `TOWLINE_MPIRUN`, else `mpirun`.
     pub mpirun: Option<String>,
+    /// Mesh a mirror-symmetric state (no drift, roll or yaw rate: straight running, angle of
+    /// attack, pitching) on the half y ≥ 0 and mirror it about the centreplane (`mirrorMesh`),
+    /// so that the mesh, and with it the solution, is exactly symmetric. snappyHexMesh run on
+    /// the whole domain leaves a few per cent of the cells without a mirror image, and the
+    /// steady solution then carries a side force (docs/openfoam.md "Symmetric meshes").
+    /// Default true; ignored for a state that is not symmetric.
+    pub mirror: bool,
 }
 
 impl Default for CaseSpec {
@@ -149,6 +156,7 @@ impl Default for CaseSpec {
             ranks: 1,
             layers: 3,
             mpirun: None,
+            mirror: true,
         }
     }
 }

@@ -82,6 +82,11 @@ pub struct FoamCaseArgs {
     /// else mpirun (docs/openfoam.md "MPI").
     #[arg(long, value_name = "CMD")]
     pub mpirun: Option<String>,
+    /// Mesh the whole domain even when the state is mirror-symmetric (straight running, angle
+    /// of attack); by default such a state is meshed on the half y ≥ 0 and mirrored, which makes
+    /// the mesh exactly symmetric (docs/openfoam.md "Symmetric meshes").
+    #[arg(long)]
+    pub full_mesh: bool,
     /// Override a scenario key, e.g. --set vehicle.speed=3.05.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,

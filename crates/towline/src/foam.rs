@@ -7,7 +7,7 @@
 use crate::cli::{FoamCaseArgs, FoamCommand, FoamRunArgs};
 use crate::Failure;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
-use towline_app::foam::{case_spec, foam_error};
+use towline_app::foam::{case_spec, foam_error, CaseOptions};
 use towline_foam::{Progress, RunOptions};
 
 /// Runs a `foam` subcommand.
@@ -26,8 +26,8 @@ fn write(a: &FoamCaseArgs) -> Result<(), Failure> {
     let s = crate::outputs::load_scenario(a.scenario.as_deref(), &a.set)?;
     // The folder is checked before the propeller's thrust is computed (a flow-model run).
     towline_foam::check_case_dir(&a.out, a.force).map_err(failure)?;
-    let spec =
-        case_spec(&s, a.cells, a.np, a.iterations, a.mpirun.as_deref(), &crate::outputs::flow_cache()).map_err(crate::outputs::failure)?;
+    let options = CaseOptions { cells: a.cells, np: a.np, iterations: a.iterations, mpirun: a.mpirun.clone(), full_mesh: a.full_mesh };
+    let spec = case_spec(&s, &options, &crate::outputs::flow_cache()).map_err(crate::outputs::failure)?;
     let info = towline_foam::write_case_into(&a.out, &spec, a.force).map_err(failure)?;
     println!(
         "{}: OpenFOAM case for {} at {:.3} m/s written to {} ({}, about {} cells{}); next: towline foam run {}{}",

@@ -327,11 +327,22 @@ mod tests {
         let report = run_case_with(&dir, opts, &mut fake).unwrap();
         assert_eq!(
             programs(&fake),
-            ["blockMesh", "surfaceFeatureExtract", "snappyHexMesh", "checkMesh", "topoSet", "potentialFoam", "simpleFoam", "postProcess"]
+            [
+                "blockMesh",
+                "surfaceFeatureExtract",
+                "snappyHexMesh",
+                "mirrorMesh",
+                "checkMesh",
+                "topoSet",
+                "potentialFoam",
+                "simpleFoam",
+                "postProcess"
+            ]
         );
         assert_eq!(fake.calls[2], ["snappyHexMesh", "-overwrite"]);
-        assert_eq!(fake.calls[5], ["potentialFoam", "-writephi", "-pName", "pPotential"]);
-        assert_eq!(report.steps.len(), 9);
+        assert_eq!(fake.calls[3], ["mirrorMesh", "-overwrite"]);
+        assert_eq!(fake.calls[6], ["potentialFoam", "-writephi", "-pName", "pPotential"]);
+        assert_eq!(report.steps.len(), 10);
         assert!(report.steps.iter().all(|s| matches!(s.outcome, StepOutcome::Ran(_))));
         for s in &report.steps {
             assert!(markers::is_done(&dir, &s.name), "{}", s.name);
@@ -346,7 +357,7 @@ mod tests {
         assert_eq!(report.solver.as_ref().unwrap().iteration, 3);
         let started = events.iter().filter(|e| matches!(e, Progress::StepStarted { .. })).count();
         let finished = events.iter().filter(|e| matches!(e, Progress::StepFinished { .. })).count();
-        assert_eq!((started, finished), (9, 9));
+        assert_eq!((started, finished), (10, 10));
         let _ = std::fs::remove_dir_all(&dir);
     }
 
@@ -382,7 +393,7 @@ mod tests {
         };
         let report = run_case_with(&dir, opts, &mut fake).unwrap();
         assert_eq!(skipped, ["blockMesh", "surfaceFeatureExtract"]);
-        assert_eq!(programs(&fake), ["snappyHexMesh", "checkMesh", "potentialFoam", "simpleFoam", "postProcess"]);
+        assert_eq!(programs(&fake), ["snappyHexMesh", "mirrorMesh", "checkMesh", "potentialFoam", "simpleFoam", "postProcess"]);
         assert_eq!(report.steps[0].outcome, StepOutcome::Skipped);
 
         // Everything done: a resume runs nothing.
@@ -401,7 +412,7 @@ mod tests {
         std::fs::create_dir_all(dir.join("processor0")).unwrap();
         let mut fake = FakeRunner::default();
         run_case_with(&dir, RunOptions::default(), &mut fake).unwrap();
-        assert_eq!(fake.calls.len(), 7);
+        assert_eq!(fake.calls.len(), 8);
         assert!(!dir.join("100").exists() && !dir.join("processor0").exists());
         let _ = std::fs::remove_dir_all(&dir);
     }
@@ -413,9 +424,9 @@ mod tests {
         let open_mpi_as_root = Launcher::classify(vec!["mpirun".into()], "mpirun", || true, true);
         run_case_with(&dir, RunOptions { np: 2, launcher: Some(open_mpi_as_root), ..RunOptions::default() }, &mut fake).unwrap();
         let p = programs(&fake);
-        assert_eq!(p[4..], ["potentialFoam", "decomposePar", "mpirun", "reconstructPar", "postProcess"]);
-        assert_eq!(fake.calls[6], ["mpirun", "--allow-run-as-root", "-np", "2", "simpleFoam", "-parallel"]);
-        assert_eq!(fake.calls[7], ["reconstructPar", "-latestTime"]);
+        assert_eq!(p[5..], ["potentialFoam", "decomposePar", "mpirun", "reconstructPar", "postProcess"]);
+        assert_eq!(fake.calls[7], ["mpirun", "--allow-run-as-root", "-np", "2", "simpleFoam", "-parallel"]);
+        assert_eq!(fake.calls[8], ["reconstructPar", "-latestTime"]);
         let d = crate::dict::parse::parse(&std::fs::read_to_string(dir.join("system/decomposeParDict")).unwrap()).unwrap();
         assert_eq!(d.get_f64("numberOfSubdomains"), Some(2.0));
         assert_eq!(d.get_str("method"), Some("hierarchical"));

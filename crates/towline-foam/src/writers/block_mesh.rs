@@ -1,6 +1,8 @@
 //! `system/blockMeshDict`: one hex block over the domain with cubic-ish cells of the plan's
 //! background size, and the far-field patches `inlet` (x max, ahead of the bow), `outlet`
-//! (x min, behind the tail) and `sides` (the four lateral faces).
+//! (x min, behind the tail) and `sides` (the four lateral faces). A mirrored case
+//! ([`Design::mirrored`]) has the half y ≥ 0 only, with half the divisions across y, and its
+//! y = 0 face is the `centreplane` symmetry plane that `mirrorMesh` later closes.
 
 use crate::design::{patches, Design};
 use crate::dict::format::vector;
@@ -9,7 +11,12 @@ use towline_core::Vec3;
 
 /// The blockMeshDict text.
 pub fn block_mesh_dict(d: &Design) -> String {
-    let (a, b) = (d.domain.min, d.domain.max);
+    let (mut a, b) = (d.domain.min, d.domain.max);
+    let [nx, mut ny, nz] = d.mesh.divisions;
+    if d.mirrored {
+        a.y = 0.0;
+        ny /= 2;
+    }
     let corners = [
         Vec3::new(a.x, a.y, a.z),
         Vec3::new(b.x, a.y, a.z),
@@ -20,14 +27,18 @@ pub fn block_mesh_dict(d: &Design) -> String {
         Vec3::new(b.x, b.y, b.z),
         Vec3::new(a.x, b.y, b.z),
     ];
-    let [nx, ny, nz] = d.mesh.divisions;
-    let patch = |faces: &[&str]| {
-        Dict::new().with("type", "patch").with("faces", Value::List(faces.iter().map(|f| Value::Raw(f.to_string())).collect()))
+    let patch = |kind: &str, faces: &[&str]| {
+        Dict::new().with("type", kind).with("faces", Value::List(faces.iter().map(|f| Value::Raw(f.to_string())).collect()))
     };
-    let boundary = Dict::new()
-        .with(patches::INLET, patch(&["(1 2 6 5)"]))
-        .with(patches::OUTLET, patch(&["(0 4 7 3)"]))
-        .with(patches::SIDES, patch(&["(0 1 5 4)", "(3 7 6 2)", "(0 3 2 1)", "(4 5 6 7)"]));
+    // Faces: y min (0 1 5 4), y max (3 7 6 2), z min (0 3 2 1), z max (4 5 6 7).
+    let mut boundary =
+        Dict::new().with(patches::INLET, patch("patch", &["(1 2 6 5)"])).with(patches::OUTLET, patch("patch", &["(0 4 7 3)"]));
+    if d.mirrored {
+        boundary.push(patches::SIDES, patch("patch", &["(3 7 6 2)", "(0 3 2 1)", "(4 5 6 7)"]));
+        boundary.push(patches::CENTREPLANE, patch("symmetryPlane", &["(0 1 5 4)"]));
+    } else {
+        boundary.push(patches::SIDES, patch("patch", &["(0 1 5 4)", "(3 7 6 2)", "(0 3 2 1)", "(4 5 6 7)"]));
+    }
     let body = Dict::new()
         .comment(format!("Domain {:?} .. {:?} m; background cell {:.4} m.", [a.x, a.y, a.z], [b.x, b.y, b.z], d.mesh.background_size))
         .with("scale", 1usize)

@@ -11,6 +11,9 @@
 //! | omega | `inletOutlet`, ω∞ | `omegaWallFunction` |
 //! | nut | `calculated` | `nutUSpaldingWallFunction` (valid across y⁺) |
 //!
+//! A mirrored case ([`Design::mirrored`]) also has the `centreplane` patch, `symmetryPlane` in
+//! every field (empty once `mirrorMesh` has closed it, but named, as OpenFOAM requires).
+//!
 //! A sixth file, `pPotential`, only gives potentialFoam its boundary types (see
 //! [`POTENTIAL_PRESSURE`]).
 //!
@@ -30,7 +33,12 @@ fn field_file(name: &str, class: &str, dimensions: &str, internal: &str, boundar
     (name.to_string(), file(Header { class, location: "0", object: name }, &body))
 }
 
-fn far_field(mut b: Dict, entry: Dict) -> Dict {
+/// The far-field patches with `entry`, after the centreplane of a mirrored case.
+fn far_field(d: &Design, entry: Dict) -> Dict {
+    let mut b = Dict::new();
+    if d.mirrored {
+        b.push(patches::CENTREPLANE, Dict::new().with("type", "symmetryPlane"));
+    }
     for p in patches::FAR_FIELD {
         b.push(p, entry.clone());
     }
@@ -56,7 +64,7 @@ pub fn initial_fields(d: &Design) -> Vec<FieldFile> {
         "volVectorField",
         "[0 1 -1 0 0 0 0]",
         &u_inf,
-        far_field(Dict::new(), velocity).with(patches::VEHICLE, Dict::new().with("type", "noSlip")),
+        far_field(d, velocity).with(patches::VEHICLE, Dict::new().with("type", "noSlip")),
     );
     let pressure = match d.solver {
         Solver::Simple => Dict::new()
@@ -71,7 +79,7 @@ pub fn initial_fields(d: &Design) -> Vec<FieldFile> {
         "volScalarField",
         "[0 2 -2 0 0 0 0]",
         "0",
-        far_field(Dict::new(), pressure).with(patches::VEHICLE, Dict::new().with("type", "zeroGradient")),
+        far_field(d, pressure).with(patches::VEHICLE, Dict::new().with("type", "zeroGradient")),
     );
     let inlet_outlet =
         |v: f64| Dict::new().with("type", "inletOutlet").with("inletValue", uniform(&scalar(v))).with("value", uniform(&scalar(v)));
@@ -80,7 +88,7 @@ pub fn initial_fields(d: &Design) -> Vec<FieldFile> {
         "volScalarField",
         "[0 2 -2 0 0 0 0]",
         &scalar(d.k),
-        far_field(Dict::new(), inlet_outlet(d.k))
+        far_field(d, inlet_outlet(d.k))
             .with(patches::VEHICLE, Dict::new().with("type", "kqRWallFunction").with("value", uniform(&scalar(d.k)))),
     );
     let omega = field_file(
@@ -88,7 +96,7 @@ pub fn initial_fields(d: &Design) -> Vec<FieldFile> {
         "volScalarField",
         "[0 0 -1 0 0 0 0]",
         &scalar(d.omega),
-        far_field(Dict::new(), inlet_outlet(d.omega))
+        far_field(d, inlet_outlet(d.omega))
             .with(patches::VEHICLE, Dict::new().with("type", "omegaWallFunction").with("value", uniform(&scalar(d.omega)))),
     );
     let nut = field_file(
@@ -96,12 +104,12 @@ pub fn initial_fields(d: &Design) -> Vec<FieldFile> {
         "volScalarField",
         "[0 2 -1 0 0 0 0]",
         "0",
-        far_field(Dict::new(), Dict::new().with("type", "calculated").with("value", uniform("0")))
+        far_field(d, Dict::new().with("type", "calculated").with("value", uniform("0")))
             .with(patches::VEHICLE, Dict::new().with("type", "nutUSpaldingWallFunction").with("value", uniform("0"))),
     );
     let mut out = vec![u, p, k, omega, nut];
     if d.solver.potential_init() {
-        out.push(potential_pressure());
+        out.push(potential_pressure(d));
     }
     out
 }
@@ -113,9 +121,13 @@ pub const POTENTIAL_PRESSURE: &str = "pPotential";
 /// boundary types from a pressure field (`-pName`); with `p`'s mixed `freestreamPressure` it
 /// gets zero gradient everywhere and returns a velocity field near zero (measured: mean Uₓ
 /// −0.1 m/s for a −4 m/s stream), with this field the potential flow (mean Uₓ −3.9 m/s).
-fn potential_pressure() -> FieldFile {
+fn potential_pressure(d: &Design) -> FieldFile {
     let zg = Dict::new().with("type", "zeroGradient");
-    let b = Dict::new()
+    let mut b = Dict::new();
+    if d.mirrored {
+        b.push(patches::CENTREPLANE, Dict::new().with("type", "symmetryPlane"));
+    }
+    let b = b
         .with(patches::INLET, zg.clone())
         .with(patches::OUTLET, Dict::new().with("type", "fixedValue").with("value", uniform("0")))
         .with(patches::SIDES, zg.clone())
