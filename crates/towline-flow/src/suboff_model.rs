@@ -20,6 +20,7 @@ use crate::boundary_layer::{Aff1, BoundaryLayerSolution, Resistance, VelocityPro
 use crate::crossflow_vortices::{CrossflowVortexOptions, CrossflowVortices};
 use crate::grid::{Axis, GridField, Parity};
 use crate::lifting_line::{cylinder_onset, ImageBody, LiftingLines, Planform};
+use crate::near_wall::WallLayers;
 use crate::panel::{PanelBody, PanelSolution};
 use crate::propeller::{ActuatorDisk, Thrust, PROPELLER_STATION};
 use crate::wake::{AxisymmetricWake, PlaneWake};
@@ -178,9 +179,12 @@ pub struct SuboffFlow {
     /// The layer's velocity profiles at uniformly spaced stations x (aft of the nose), from
     /// `profile_x0` in steps of `profile_dx`: fitting a profile costs microseconds, so the grid
     /// precompute looks them up.
-    profiles: Vec<Option<VelocityProfile>>,
+    profiles: Arc<[Option<VelocityProfile>]>,
     profile_x0: f64,
     profile_dx: f64,
+    /// The hull's, sail's and fins' layers applied where the velocity is asked for
+    /// ([`crate::near_wall`]); the grid holds the outer flow.
+    walls: WallLayers,
     surface: std::sync::Arc<SuboffSurface>,
     stream: Vec3,
     stern: AxisymmetricWake,
@@ -290,7 +294,7 @@ fn aff1() -> Result<Arc<Aff1>, SuboffFlowError> {
 struct HullLayer {
     resistance: Resistance,
     layer: BoundaryLayerSolution,
-    profiles: Vec<Option<VelocityProfile>>,
+    profiles: Arc<[Option<VelocityProfile>]>,
     profile_x0: f64,
     profile_dx: f64,
 }
@@ -313,10 +317,11 @@ fn hull_layer(speed: f64, water: Water) -> Result<Arc<HullLayer>, SuboffFlowErro
     let (profile_x0, x1) = (x_to_s.first().map_or(0.0, |v| v.0), x_to_s.last().map_or(0.0, |v| v.0));
     let n_profiles = 800;
     let profile_dx = (x1 - profile_x0) / n_profiles as f64;
-    let profiles = (0..=n_profiles)
+    let profiles: Vec<Option<VelocityProfile>> = (0..=n_profiles)
         .into_par_iter()
         .map(|k| arc_length(&x_to_s, profile_x0 + profile_dx * k as f64).and_then(|s| layer.profile_at(s).ok()))
         .collect();
+    let profiles: Arc<[Option<VelocityProfile>]> = profiles.into();
     let built = Arc::new(HullLayer { resistance, layer, profiles, profile_x0, profile_dx });
     let mut layers = LAYERS.lock().unwrap_or_else(|e| e.into_inner());
     // A few speeds per process at most; a long-running host (the Python package) keeps the last 32.
@@ -405,13 +410,23 @@ impl SuboffFlow {
             momentum_area: res.total / (water.density * speed * speed),
             initial_width: 0.5 * (r_end + delta_end),
         };
+        let surface = SuboffSurface::shared(options.appended);
+        let walls = WallLayers::new(
+            Arc::clone(&profiles),
+            profile_x0,
+            profile_dx,
+            options.appended.then(|| Arc::clone(&surface)),
+            speed,
+            water.kinematic_viscosity,
+        );
         let mut model = Self {
             potential,
             layer,
             profiles,
             profile_x0,
             profile_dx,
-            surface: SuboffSurface::shared(options.appended),
+            walls,
+            surface,
             stream,
             stern,
             sail_wake,
@@ -582,6 +597,12 @@ impl SuboffFlow {
         if self.inside(p) {
             return Vec3::zeros();
         }
+        self.corrected(p, self.potential.velocity_fast(*p)) * self.walls.ratio(p)
+    }
+
+    /// The outer flow at `p` (no wall layers), directly: the potential flow with the vortices,
+    /// wakes and propeller. What the grid holds.
+    pub fn outer(&self, p: &Vec3) -> Vec3 {
         self.corrected(p, self.potential.velocity_fast(*p))
     }
 
@@ -591,23 +612,9 @@ impl SuboffFlow {
         self.corrected_with(p, u + vortices)
     }
 
-    /// The viscous and propeller corrections to `u`, the potential plus vortex velocity at `p`.
+    /// The wakes' and the propeller's corrections to `u`, the potential plus vortex velocity at
+    /// `p` (the walls' layers are applied where the field is sampled: [`crate::near_wall`]).
     fn corrected_with(&self, p: &Vec3, mut u: Vec3) -> Vec3 {
-        // Inside the hull's boundary layer: the potential velocity scaled by u/U_e. The layer
-        // is at most 0.2 m thick, so farther points skip the exact distance query.
-        let s = -p.x;
-        let rho = (p.y * p.y + p.z * p.z).sqrt();
-        let near = s > -0.2 && s < LENGTH + 0.2 && rho < hull::radius(s.clamp(0.0, LENGTH)) + 0.25;
-        if near {
-            let h = HullSurface.query(p);
-            if h.distance >= 0.0 {
-                if let Some(profile) = self.profile_near(-h.closest.x) {
-                    if h.distance < profile.thickness() {
-                        u *= profile.ratio(h.distance).clamp(0.0, 1.0);
-                    }
-                }
-            }
-        }
         let mut deficit = self.stern.deficit(p);
         if let Some(w) = &self.sail_wake {
             deficit += w.deficit(p);
@@ -643,20 +650,24 @@ impl SuboffFlow {
             // The potential part composed from the unit-motion grids at each node (the same
             // axes: a node's index in them), then the corrections.
             let t0 = Instant::now();
-            // None inside the vehicle.
-            let potential: Vec<Option<Vec3>> = points
+            // The point whose outer flow the node holds (itself, or its image in the wall just
+            // inside), and the potential flow there; None deep inside the vehicle.
+            let potential: Vec<Option<(Vec3, Vec3)>> = points
                 .iter()
                 .map(|p| {
-                    (!self.inside(p)).then(|| match units.first().and_then(|(_, g)| g.node_index(p)) {
-                        Some(n) => units.iter().fold(Vec3::zeros(), |acc, (c, g)| acc + g.node_value(n) * *c),
-                        None => self.potential.velocity_fast(*p),
+                    outer_point(&self.surface, p, REFLECTED_DEPTH * h).map(|q| {
+                        let pot = match units.first().and_then(|(_, g)| g.node_index(p)) {
+                            Some(n) => units.iter().fold(Vec3::zeros(), |acc, (c, g)| acc + g.node_value(n) * *c),
+                            None => self.potential.velocity_fast(q),
+                        };
+                        (q, pot)
                     })
                 })
                 .collect();
             let t1 = Instant::now();
-            for ((p, o), pot) in points.iter().zip(out.iter_mut()).zip(potential) {
+            for (o, pot) in out.iter_mut().zip(potential) {
                 *o = match pot {
-                    Some(pot) => self.corrected_with(p, pot + vortex_at(p)),
+                    Some((q, pot)) => self.corrected_with(&q, pot + vortex_at(&q)),
                     None => Vec3::zeros(),
                 };
             }
@@ -768,10 +779,11 @@ fn unit_potentials(
             let solution = body.solution(Vec3::new(unit[0], unit[1], unit[2]), Vec3::new(unit[3], unit[4], unit[5]));
             let parity = if matches!(c, 1 | 3 | 5) { Parity::Odd } else { Parity::Even };
             let (x, y, z) = grid_axes(h, 1.15);
-            let inside = |p: &Vec3| inside_vehicle(surface, p);
             Ok(GridField::from_fn_mirrored_y_with(parity, x, y, z, |points, values| {
-                let outside: Vec<usize> = (0..points.len()).filter(|&k| !inside(&points[k])).collect();
-                let pts: Vec<Vec3> = outside.iter().map(|&k| points[k]).collect();
+                let outer: Vec<(usize, Vec3)> =
+                    points.iter().enumerate().filter_map(|(k, p)| outer_point(surface, p, REFLECTED_DEPTH * h).map(|q| (k, q))).collect();
+                let outside: Vec<usize> = outer.iter().map(|o| o.0).collect();
+                let pts: Vec<Vec3> = outer.iter().map(|o| o.1).collect();
                 let mut pot = vec![Vec3::zeros(); pts.len()];
                 values.fill(Vec3::zeros());
                 if solution.velocities(&pts, &mut pot).is_ok() {
@@ -779,8 +791,8 @@ fn unit_potentials(
                         values[k] = pot[j];
                     }
                 } else {
-                    for &k in &outside {
-                        values[k] = solution.velocity_fast(points[k]);
+                    for (k, q) in &outer {
+                        values[*k] = solution.velocity_fast(*q);
                     }
                 }
             }))
@@ -788,6 +800,33 @@ fn unit_potentials(
         out.push((coef, grid));
     }
     Ok(out)
+}
+
+/// How deep inside the vehicle, in grid spacings, a grid node still holds the outer flow (at its
+/// mirror image in the wall): the trilinear cell of a point outside reaches at most one cell
+/// diagonal, √3 spacings, inside.
+const REFLECTED_DEPTH: f64 = 2.0;
+
+/// Where a grid node `p` takes the outer flow: the node itself outside the vehicle; inside, at
+/// most `margin` (m) from the surface, its mirror image in the wall (closest point plus the
+/// depth along the outward normal), so that interpolation next to the wall sees the outer flow
+/// continued instead of zero (the wall layers then bring it to rest: [`crate::near_wall`]);
+/// `None` deeper inside. The reflection is geometric, so a field linear in the body's motion
+/// stays linear (the unit-motion grids compose as before).
+fn outer_point(surface: &SuboffSurface, p: &Vec3, margin: f64) -> Option<Vec3> {
+    if !inside_vehicle(surface, p) {
+        return Some(*p);
+    }
+    let s = -p.x;
+    if s > 0.0 && s < LENGTH && hull::radius(s) - (p.y * p.y + p.z * p.z).sqrt() > margin {
+        return None;
+    }
+    let q = surface.query(p);
+    if !(q.distance < 0.0 && -q.distance <= margin) {
+        return None;
+    }
+    let image = q.closest - q.distance * q.normal;
+    (!inside_vehicle(surface, &image)).then_some(image)
 }
 
 /// Whether `p` lies inside the vehicle whose surface is `surface` (cheap for the hull: ρ < r(s)).
@@ -814,7 +853,7 @@ fn arc_length(t: &[(f64, f64)], x: f64) -> Option<f64> {
 impl BodyField for SuboffFlow {
     fn relative_velocity(&self, p: &Vec3) -> Vec3 {
         match &self.grid {
-            Some(g) if g.contains(p) => g.sample(p),
+            Some(g) if g.contains(p) => g.sample(p) * self.walls.ratio(p),
             _ => self.direct(p),
         }
     }

@@ -53,6 +53,21 @@ impl SuboffSurface {
         }
     }
 
+    /// The nearest appendage surface point within `range` of `p` (inside points, at negative
+    /// distance, included), with the appendage's index: 0 the sail, 1–4 the fins in the order
+    /// of [`Fin::baseline`]. `None` for the bare hull or when no appendage is that near.
+    pub fn appendage_within(&self, p: &Vec3, range: f64) -> Option<(usize, SurfacePoint)> {
+        let mut best: Option<(usize, SurfacePoint)> = None;
+        for (k, a) in self.appendages.iter().enumerate() {
+            if let Some(q) = a.query_within(p, range) {
+                if best.is_none_or(|(_, b)| q.distance < b.distance) {
+                    best = Some((k, q));
+                }
+            }
+        }
+        best
+    }
+
     /// Hull, sail and fins at the default query resolution (160 stations, 40 levels a side,
     /// 24 points across each top).
     pub fn aff8() -> Self {

@@ -1,0 +1,264 @@
+//! The flow next to the walls (docs/flow.md "Near the walls"): inside the hull's boundary layer
+//! and the sail's and fins' own layers the velocity is the outer flow scaled by the layer's
+//! profile u/U_e at the point's wall distance, evaluated where the velocity is asked for — not
+//! interpolated from a grid whose cells (3 cm) are as thick as the layer itself.
+//!
+//! - **Hull**: the axisymmetric layer's profiles (Spalding's law of the wall with Coles' wake,
+//!   fitted to each station's U_e, C_f, θ and H: [`crate::boundary_layer`]) on uniformly spaced
+//!   stations. The wall distance and the station under the point come from a table of the hull
+//!   radius and slope (the normal through the point, to first order in the distance: the
+//!   layer's thickness is small against the meridian's radius of curvature wherever the
+//!   profile is steep).
+//! - **Sail and fins**: a turbulent flat-plate layer from each leading edge (the 1/7-power
+//!   correlations θ = 0.036 x Re_x^−1/5, C_f = 0.0576 Re_x^−1/5, H = 1.29, fitted with the same
+//!   Spalding–Coles profile), at the wall distance to the appendage's surface.
+//!
+//! The ratio is 1 at and beyond a layer's edge, so the hand-over to the outer flow is
+//! continuous, and 0 at and inside the walls.
+
+use crate::boundary_layer::{TurbulentProfile, VelocityProfile};
+use std::sync::Arc;
+use towline_core::Vec3;
+use towline_vehicle::geometry::suboff::hull::{self, LENGTH};
+use towline_vehicle::geometry::suboff::surface::SuboffSurface;
+use towline_vehicle::geometry::suboff::{fin, sail};
+
+/// Stations of the hull's radius table (2.2 mm apart on the 4.356 m hull).
+const HULL_STATIONS: usize = 2000;
+/// Stations of the appendages' flat-plate layer, over [`APPENDAGE_RUN`] from the leading edge.
+const APPENDAGE_STATIONS: usize = 64;
+/// The longest run from an appendage's leading edge that the table covers, m (the sail's chord
+/// is 0.368 m, the fins' root chord 0.26 m).
+const APPENDAGE_RUN: f64 = 0.40;
+
+/// The hull's layer: the radius table and the layer's profiles.
+#[derive(Debug, Clone)]
+struct HullWall {
+    /// Hull radius r(s) and slope dr/ds at s = k·ds, k = 0..HULL_STATIONS.
+    radius: Vec<(f64, f64)>,
+    ds: f64,
+    /// The layer's profiles at stations `x0 + k dx`, m aft of the nose.
+    profiles: Arc<[Option<VelocityProfile>]>,
+    x0: f64,
+    dx: f64,
+    /// The thickest layer anywhere, m (a cheap first rejection).
+    max_thickness: f64,
+}
+
+/// The sail's and fins' layers.
+#[derive(Debug, Clone)]
+struct AppendageWalls {
+    surface: Arc<SuboffSurface>,
+    /// Flat-plate profiles at run `k · APPENDAGE_RUN / APPENDAGE_STATIONS` from the leading edge.
+    profiles: Vec<Option<TurbulentProfile>>,
+    /// The thickest of them, m.
+    max_thickness: f64,
+}
+
+/// The near-wall layers of one state of the model.
+#[derive(Debug, Clone)]
+pub struct WallLayers {
+    hull: HullWall,
+    appendages: Option<AppendageWalls>,
+}
+
+impl WallLayers {
+    /// The layers for the hull's `profiles` (at stations `x0 + k dx`, m aft of the nose), and,
+    /// with `surface` holding appendages, the sail's and fins' flat-plate layers at `speed`
+    /// (m/s) in water of kinematic viscosity `nu` (m²/s).
+    pub fn new(
+        profiles: Arc<[Option<VelocityProfile>]>,
+        x0: f64,
+        dx: f64,
+        surface: Option<Arc<SuboffSurface>>,
+        speed: f64,
+        nu: f64,
+    ) -> Self {
+        let ds = LENGTH / HULL_STATIONS as f64;
+        let radius = (0..=HULL_STATIONS)
+            .map(|k| {
+                let s = k as f64 * ds;
+                let (a, b) = ((s - 0.5 * ds).max(0.0), (s + 0.5 * ds).min(LENGTH));
+                (hull::radius(s), (hull::radius(b) - hull::radius(a)) / (b - a))
+            })
+            .collect();
+        let max_thickness = profiles.iter().flatten().map(VelocityProfile::thickness).fold(0.0, f64::max);
+        let hull = HullWall { radius, ds, profiles, x0, dx, max_thickness };
+        let appendages = surface.map(|surface| {
+            let profiles: Vec<Option<TurbulentProfile>> = (0..=APPENDAGE_STATIONS)
+                .map(|k| flat_plate(speed, nu, (k as f64).max(0.5) * APPENDAGE_RUN / APPENDAGE_STATIONS as f64))
+                .collect();
+            let max_thickness = profiles.iter().flatten().map(|p| p.thickness).fold(0.0, f64::max);
+            AppendageWalls { surface, profiles, max_thickness }
+        });
+        Self { hull, appendages }
+    }
+
+    /// u/U_e at body point `p`: 0 at and inside the vehicle's walls, the layer's profile at the
+    /// wall distance inside a layer, 1 outside every layer.
+    #[inline]
+    pub fn ratio(&self, p: &Vec3) -> f64 {
+        let h = self.hull.ratio(p);
+        if h <= 0.0 {
+            return 0.0;
+        }
+        match &self.appendages {
+            Some(a) => h * a.ratio(p),
+            None => h,
+        }
+    }
+
+    /// Whether `p` lies inside the hull (by the radius table; the appendages are not tested).
+    pub fn inside_hull(&self, p: &Vec3) -> bool {
+        let s = -p.x;
+        s > 0.0 && s < LENGTH && (p.y * p.y + p.z * p.z).sqrt() < self.hull.radius_at(s).0
+    }
+}
+
+impl HullWall {
+    /// (r, dr/ds) at station s (0 ≤ s ≤ L), linear in the table.
+    #[inline]
+    fn radius_at(&self, s: f64) -> (f64, f64) {
+        let f = (s / self.ds).clamp(0.0, HULL_STATIONS as f64);
+        let k = (f as usize).min(HULL_STATIONS - 1);
+        let t = f - k as f64;
+        let (a, b) = (self.radius[k], self.radius[k + 1]);
+        (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1))
+    }
+
+    /// The distance from the meridian-plane point (s, ρ) to the wall along the wall's normal, and
+    /// the station of its foot: three projections onto the table's local tangent, each moving
+    /// the foot by the tangential offset (Newton's iteration for the closest point on a curve,
+    /// without the curvature term; it converges where the distance is below the meridian's
+    /// radius of curvature, as it is wherever a layer is).
+    #[inline]
+    fn wall_distance(&self, s: f64, rho: f64) -> (f64, f64) {
+        let (mut foot, mut n) = (s, 0.0);
+        for _ in 0..3 {
+            let (r, slope) = self.radius_at(foot);
+            let c = 1.0 / (1.0 + slope * slope).sqrt();
+            let (ds, dr) = (s - foot, rho - r);
+            n = (dr - ds * slope) * c;
+            foot = (foot + (ds + dr * slope) * c * c).clamp(0.0, LENGTH);
+        }
+        (n, foot)
+    }
+
+    #[inline]
+    fn ratio(&self, p: &Vec3) -> f64 {
+        let s = -p.x;
+        if !(0.0..=LENGTH).contains(&s) {
+            return 1.0;
+        }
+        let rho2 = p.y * p.y + p.z * p.z;
+        let (r, _) = self.radius_at(s);
+        let reach = r + self.max_thickness;
+        if rho2 >= reach * reach {
+            return 1.0;
+        }
+        let rho = rho2.sqrt();
+        if rho <= r {
+            return 0.0;
+        }
+        let (n, foot) = self.wall_distance(s, rho);
+        if n <= 0.0 {
+            return 0.0;
+        }
+        let k = ((foot - self.x0) / self.dx).round();
+        if !(k >= 0.0 && (k as usize) < self.profiles.len()) {
+            return 1.0;
+        }
+        match &self.profiles[k as usize] {
+            Some(q) if n < q.thickness() => q.ratio(n).clamp(0.0, 1.0),
+            _ => 1.0,
+        }
+    }
+}
+
+impl AppendageWalls {
+    #[inline]
+    fn ratio(&self, p: &Vec3) -> f64 {
+        let Some((k, q)) = self.surface.appendage_within(p, self.max_thickness) else {
+            return 1.0;
+        };
+        if q.distance <= 0.0 {
+            return 0.0;
+        }
+        // The run from the appendage's leading edge at the closest point's height or radius.
+        let s = -q.closest.x;
+        let leading_edge = if k == 0 {
+            sail::LEADING_EDGE
+        } else {
+            let rho = (q.closest.y * q.closest.y + q.closest.z * q.closest.z).sqrt();
+            fin::TRAILING_EDGE - fin::chord(rho)
+        };
+        let f = ((s - leading_edge) / APPENDAGE_RUN * APPENDAGE_STATIONS as f64).round().clamp(0.0, APPENDAGE_STATIONS as f64);
+        match &self.profiles[f as usize] {
+            Some(pr) if q.distance < pr.thickness => pr.ratio(q.distance),
+            _ => 1.0,
+        }
+    }
+}
+
+/// The turbulent flat-plate layer at run `x` (m) from the leading edge in a stream `u` (m/s) of
+/// viscosity `nu` (m²/s), as a Spalding–Coles profile; `None` if the fit fails.
+fn flat_plate(u: f64, nu: f64, x: f64) -> Option<TurbulentProfile> {
+    let re = u * x / nu;
+    let theta = 0.036 * x * re.powf(-0.2);
+    let cf = 0.0576 * re.powf(-0.2);
+    TurbulentProfile::fit(u, cf, theta, 1.29, nu).ok()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn flat_plate_profiles_carry_their_momentum_thickness() {
+        // The fitted profile's displacement thickness is the correlation's H θ, and it rises
+        // monotonically from 0 at the wall to 1 at δ.
+        let (u, nu) = (4.0, 1.05e-6);
+        for x in [0.05, 0.2, 0.368] {
+            let p = flat_plate(u, nu, x).expect("fit");
+            let theta = 0.036 * x * (u * x / nu).powf(-0.2);
+            let (ds, _) = p.integrals();
+            assert!((ds / (1.29 * theta) - 1.0).abs() < 1e-3, "δ* {ds} vs {} at {x}", 1.29 * theta);
+            let mut last = 0.0;
+            for k in 1..=50 {
+                let r = p.ratio(p.thickness * k as f64 / 50.0);
+                assert!(r >= last - 1e-12, "monotone");
+                last = r;
+            }
+            assert!((last - 1.0).abs() < 1e-9 && p.ratio(0.0) == 0.0);
+        }
+    }
+
+    #[test]
+    fn hull_distance_from_the_table_matches_the_exact_surface() {
+        use towline_core::surface::Surface;
+        use towline_vehicle::geometry::hull_surface::HullSurface;
+        let layer = WallLayers::new(Arc::from(Vec::<Option<VelocityProfile>>::new()), 0.0, 1.0, None, 4.0, 1e-6);
+        let h = &layer.hull;
+        // Points on the exact normal at distance n from wall points (s, r(s)): along the hull
+        // up to 8 cm off (the stern layer is 10 cm thick), on the nose (s < 0.1 m, where the
+        // layer is under 2 mm thick and the meridian's radius of curvature is centimetres) up
+        // to 1 cm off; the first centimetre of the nose and the last two of the tail (radii of
+        // curvature of millimetres) are left out.
+        let mut worst: f64 = 0.0;
+        for k in 1..800 {
+            let s = LENGTH * k as f64 / 800.0;
+            for n in [0.001, 0.003, 0.01, 0.03, 0.08] {
+                if s < 0.1 && n > 0.01 || !(0.01..=LENGTH - 0.02).contains(&s) {
+                    continue;
+                }
+                let (r, slope) = (hull::radius(s), (hull::radius(s + 1e-6) - hull::radius(s - 1e-6)) / 2e-6);
+                let c = 1.0 / (1.0 + slope * slope).sqrt();
+                let p = Vec3::new(-(s - n * slope * c), 0.0, r + n * c);
+                let exact = HullSurface.query(&p).distance;
+                let (table, _) = h.wall_distance(-p.x, p.z);
+                worst = worst.max((table - exact).abs() / exact);
+            }
+        }
+        assert!(worst < 0.02, "worst relative error {worst}");
+    }
+}
