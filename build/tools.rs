@@ -1,6 +1,6 @@
 //! The build script of the crates whose tests need outside tools (towline, towline-foam,
 //! towline-import; docs/validation.md, "Tests that need a tool"). It looks for them and sets
-//! `has_openfoam` (Debian's `openfoam`: blockMesh, snappyHexMesh, mirrorMesh, topoSet, simpleFoam,
+//! `has_openfoam` (Debian's `openfoam`: blockMesh, snappyHexMesh, topoSet, simpleFoam,
 //! postProcess) and `has_chromium`. A test that needs one is compiled with
 //! `#[cfg_attr(not(has_…), ignore = "…")]`, so where the tool is missing it shows as ignored
 //! instead of passing. `TOWLINE_REQUIRE_OPENFOAM=1` / `TOWLINE_REQUIRE_CHROMIUM=1` (set by CI)
@@ -18,7 +18,7 @@ fn main() {
         (
             "has_openfoam",
             "TOWLINE_REQUIRE_OPENFOAM",
-            &["blockMesh", "snappyHexMesh", "mirrorMesh", "topoSet", "simpleFoam", "postProcess"][..],
+            &["blockMesh", "snappyHexMesh", "topoSet", "simpleFoam", "postProcess"][..],
             "openfoam",
         ),
         ("has_chromium", "TOWLINE_REQUIRE_CHROMIUM", &["chromium"][..], "chromium"),

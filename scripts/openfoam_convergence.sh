@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # OpenFOAM grid convergence and symmetry (issue 13 item 5; a documented run, not in CI):
 # AFF-8 straight at 4 m/s without the propeller on three resolutions (120k, 250k and the
-# validation's 500k target cells, each meshed on the half y >= 0 and mirrored), the 120k case
-# once more meshed whole (--full-mesh) to show the side force that the unmirrored mesh carries,
-# and AFF-1 at about 1 M cells at the tow-tank speeds 3.05 and 5.14 m/s in the tank's fresh
+# validation's 500k target cells of the whole domain, each solved on the half y >= 0 with a
+# symmetry plane), the 120k case once more on the whole domain (--full-mesh) to show the side
+# force the steady solution takes there, and AFF-1 at about 1 M cells at the tow-tank speeds 3.05 and 5.14 m/s in the tank's fresh
 # water at 15 °C (rho = 999.1 kg/m3, nu = 1.1386e-6 m2/s, ITTC; the scenario default is sea
 # water). Then
 # scripts/openfoam_convergence_report.py writes OUT/convergence.md: resistance, side force

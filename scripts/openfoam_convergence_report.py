@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """Report of scripts/openfoam_convergence.sh (issue 13 item 5): OUT/convergence.md.
 
-For each case: cells (checkMesh), whether the mesh was mirrored (towline-case.json), iterations,
-resistance R = -Fx and side force Fy from the forces function object's last line, |Fy|/R. For
-the three mirrored AFF-8 grids: the observed order and the Richardson extrapolation with the
+For each case: cells (checkMesh), whether it is the half domain of a symmetric state
+(towline-case.json), iterations, resistance R = -Fx and side force Fy from the forces function
+object's last line (a half-domain case's forces doubled, its side force zero by symmetry; the
+whole-domain case's Fy is what the steady solution took), |Fy|/R. For the three AFF-8 grids: the observed order and the Richardson extrapolation with the
 grid convergence index of Celik et al. (2008, J. Fluids Eng. 130, 078001), h = (1/N)^(1/3).
 For AFF-1 at about 1 M cells: R against the DTMB tow tank (Liu & Huang 1998, Table 14, from
 data/refdata). Standard library only.
@@ -37,14 +38,17 @@ def case(name):
     total, pressure, viscous = vec(last[1]), vec(last[2]), vec(last[3])
     cells = next(int(l.split()[-1]) for l in open(os.path.join(d, "log.checkMesh")) if l.strip().startswith("cells:"))
     m = json.load(open(os.path.join(d, "towline-case.json")))
+    half = m.get("half", False)
+    k = 2.0 if half else 1.0
     return {
         "cells": cells,
+        "whole_cells": int(k * cells),
         "iterations": int(float(last[0])),
-        "R": -total[0],
-        "friction": -viscous[0],
-        "pressure": -pressure[0],
-        "Fy": total[1],
-        "mirrored": m.get("mirrored", False),
+        "R": -k * total[0],
+        "friction": -k * viscous[0],
+        "pressure": -k * pressure[0],
+        "Fy": 0.0 if half else total[1],
+        "half": half,
     }
 
 
@@ -68,20 +72,20 @@ def richardson(f, n):
 cases = {n: case(n) for n in AFF8 + [WHOLE] + list(AFF1)}
 md = ["# OpenFOAM grid convergence and symmetry (issue 13 item 5)\n",
       "Produced by `bash scripts/openfoam_convergence.sh` and `scripts/openfoam_convergence_report.py`.\n",
-      "\n| case | cells | mesh | iterations | R (N) | friction | pressure | Fy (N) | abs(Fy)/R |", "|---|---|---|---|---|---|---|---|---|"]
+      "\n| case | cells solved | domain | iterations | R (N) | friction | pressure | Fy (N) | abs(Fy)/R |", "|---|---|---|---|---|---|---|---|---|"]
 for n, c in cases.items():
     if c:
-        md.append(f"| {n} | {c['cells']} | {'half, mirrored' if c['mirrored'] else 'whole'} | {c['iterations']} | {c['R']:.1f} | {c['friction']:.1f} | {c['pressure']:.1f} | {c['Fy']:+.3g} | {abs(c['Fy']) / c['R']:.2e} |")
+        md.append(f"| {n} | {c['cells']} | {'half (symmetry plane)' if c['half'] else 'whole'} | {c['iterations']} | {c['R']:.1f} | {c['friction']:.1f} | {c['pressure']:.1f} | {c['Fy']:+.3g} | {abs(c['Fy']) / c['R']:.2e} |")
     else:
         md.append(f"| {n} | not run | | | | | | | |")
 grid = [cases[n] for n in AFF8]
 if all(grid):
     f = [c["R"] for c in reversed(grid)]
-    n = [c["cells"] for c in reversed(grid)]
+    n = [c["whole_cells"] for c in reversed(grid)]
     rr = richardson(f, n)
     md.append("\n## AFF-8 resistance, Richardson extrapolation (finest grid first)\n")
     if rr:
-        md.append(f"Grids {n[0]}, {n[1]}, {n[2]} cells; R = {f[0]:.2f}, {f[1]:.2f}, {f[2]:.2f} N; refinement ratios r21 = {rr['r21']:.3f}, r32 = {rr['r32']:.3f}; "
+        md.append(f"Grids of {n[0]}, {n[1]}, {n[2]} cells (whole-domain equivalent); R = {f[0]:.2f}, {f[1]:.2f}, {f[2]:.2f} N; refinement ratios r21 = {rr['r21']:.3f}, r32 = {rr['r32']:.3f}; "
                   f"observed order p = {rr['p']:.2f}{' (oscillatory convergence)' if rr['oscillatory'] else ''}; extrapolated R = {rr['ext']:.1f} N; "
                   f"GCI of the finest grid {100 * rr['gci']:.1f}%.\n")
     else:

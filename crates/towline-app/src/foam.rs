@@ -33,8 +33,9 @@ pub struct CaseOptions {
     pub iterations: Option<usize>,
     /// The MPI launcher (docs/openfoam.md "MPI"); `None` (default): `TOWLINE_MPIRUN`, else mpirun.
     pub mpirun: Option<String>,
-    /// Mesh the whole domain even for a mirror-symmetric state, instead of meshing the half
-    /// y ≥ 0 and mirroring it (docs/openfoam.md "Symmetric meshes"). Default false.
+    /// Solve the whole domain even for a mirror-symmetric state, instead of the half y ≥ 0
+    /// with a symmetry plane (docs/openfoam.md "Symmetric states on the half domain").
+    /// Default false.
     pub full_mesh: bool,
 }
 
@@ -84,7 +85,7 @@ pub fn case_spec(s: &Scenario, o: &CaseOptions, cache: &FlowCache) -> Result<Cas
         ranks: o.np.max(1),
         controls,
         mpirun: o.mpirun.clone(),
-        mirror: !o.full_mesh,
+        half_domain: !o.full_mesh,
         ..CaseSpec::default()
     };
     spec.validate().map_err(|e| AppError::Input(format!("{}: {e}", s.origin("vehicle"))))?;

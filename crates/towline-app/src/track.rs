@@ -263,12 +263,13 @@ fn frame_of(spec: &ImportSpec) -> Result<FrameConvention> {
     Ok(frame)
 }
 
-/// The state a case towline wrote was computed for (its manifest), if `dir` is one.
-fn case_state(dir: &Path) -> Option<(Onset, String)> {
+/// The state a case towline wrote was computed for (its manifest), if `dir` is one: the onset,
+/// the velocity field's name, and whether the case is the half domain of a symmetric state.
+fn case_state(dir: &Path) -> Option<(Onset, String, bool)> {
     let m = towline_foam::Manifest::read(dir).ok()?;
     let v = Vec3::from(m.spec.velocity);
     let w = Vec3::from(m.spec.angular_velocity);
-    Some((Onset::new(v, w), m.velocity_field))
+    Some((Onset::new(v, w), m.velocity_field, m.half))
 }
 
 fn imported_track(s: &Scenario, m: &Manoeuvre, cache: &FlowCache) -> Result<Track> {
@@ -282,8 +283,8 @@ fn imported_track(s: &Scenario, m: &Manoeuvre, cache: &FlowCache) -> Result<Trac
     // One field: `path` at `time`, taken to hold `state` unless it is a towline case that says.
     let load = |path: &Path, time: &FoamTime, state: &VehicleState, blame_key: &str| -> Result<StateField> {
         let blame = |e: &dyn std::fmt::Display| AppError::from(s.invalid(blame_key, format!("\"{}\"", path.display()), e));
-        let (onset, velocity_field) = match (s.flow.model, case_state(path)) {
-            (FlowModel::OpenFoam, Some((onset, field))) => {
+        let (onset, velocity_field, half) = match (s.flow.model, case_state(path)) {
+            (FlowModel::OpenFoam, Some((onset, field, half))) => {
                 if (onset.velocity - state.velocity).norm() > STATE_TOLERANCE * state.velocity.norm().max(0.1)
                     || (onset.angular_velocity - state.rates).norm() * crate::state::STATE_LENGTH
                         > STATE_TOLERANCE * state.velocity.norm().max(0.1)
@@ -295,9 +296,9 @@ fn imported_track(s: &Scenario, m: &Manoeuvre, cache: &FlowCache) -> Result<Trac
                         describe(state)
                     ));
                 }
-                (onset, field)
+                (onset, field, half)
             }
-            _ => (state.onset(), spec.field.clone()),
+            _ => (state.onset(), spec.field.clone(), false),
         };
         // A turning case towline wrote solves the body-relative velocity as `Urel` (SRFSimpleFoam).
         let field = if spec.field == "U" { velocity_field } else { spec.field.clone() };
@@ -312,7 +313,7 @@ fn imported_track(s: &Scenario, m: &Manoeuvre, cache: &FlowCache) -> Result<Trac
             FlowModel::Vtk => ImportSource::Vtk { path: path.to_path_buf() },
             _ => ImportSource::Csv { path: path.to_path_buf() },
         };
-        let options = ImportOptions { frame, field, ..ImportOptions::default() };
+        let options = ImportOptions { frame, field, mirror_y: half, ..ImportOptions::default() };
         let f = cache.imported(&source, &options, onset, &blame)?;
         imported.borrow_mut().push(f.clone());
         Ok(StateField { field: f as Arc<dyn BodyField>, onset })

@@ -13,6 +13,7 @@ pub mod lifting_line;
 pub mod near_wall;
 pub mod panel;
 pub mod propeller;
+pub mod sail_layer;
 pub mod suboff_model;
 pub mod vehicle_flow;
 pub mod vortex;

@@ -23,6 +23,7 @@ use crate::lifting_line::{cylinder_onset, ImageBody, LiftingLines, Planform};
 use crate::near_wall::WallLayers;
 use crate::panel::{PanelBody, PanelSolution};
 use crate::propeller::{ActuatorDisk, Thrust, PROPELLER_STATION};
+use crate::sail_layer::sail_layer;
 use crate::wake::{AxisymmetricWake, PlaneWake};
 use rayon::prelude::*;
 use std::sync::{Arc, Mutex};
@@ -385,17 +386,35 @@ impl SuboffFlow {
         if options.appended {
             let chord = sail::TRAILING_EDGE - sail::LEADING_EDGE;
             let span = sail::UNIFORM_TOP - hull::R_MAX;
-            let (d_sail, theta, delta) = wing_friction(speed, water.kinematic_viscosity, water.density, chord, span);
             let fin_chord = 0.2;
             let (d_fin, _, _) = wing_friction(speed, water.kinematic_viscosity, water.density, fin_chord, 0.171);
-            friction += d_sail + 4.0 * d_fin;
-            // A form factor of 1.2 for the 18–20% thick sections (Hoerner 1965, ch. 6).
-            pressure += 0.2 * (d_sail + 4.0 * d_fin);
+            // The fins: flat-plate friction with a form factor of 1.2 for their 20% thick
+            // sections (Hoerner 1965, ch. 6).
+            friction += 4.0 * d_fin;
+            pressure += 0.2 * 4.0 * d_fin;
+            // The sail: its own layer marched in the state's surface pressure, which separates
+            // ahead of the closed trailing edge; the far wake's momentum thickness carries its
+            // whole drag (plane Squire–Young), the wake starts as wide as the layer there.
+            let (theta, delta, d_sail, f_sail) = match sail_layer(&potential, speed, water) {
+                Ok(l) => {
+                    let q = 0.5 * water.density * speed * speed;
+                    let drag = water.density * speed * speed * l.wake_momentum_thickness * span;
+                    let f = 2.0 * q * l.mean_friction_coefficient * chord * span;
+                    (l.wake_momentum_thickness, l.thickness, drag, f.min(drag))
+                }
+                // A march that fails falls back on the flat plate with the form factor.
+                Err(_) => {
+                    let (d, theta, delta) = wing_friction(speed, water.kinematic_viscosity, water.density, chord, span);
+                    (1.2 * theta, delta, 1.2 * d, d)
+                }
+            };
+            friction += f_sail;
+            pressure += d_sail - f_sail;
             sail_wake = Some(PlaneWake {
                 origin: Vec3::new(-sail::TRAILING_EDGE, 0.0, 0.5 * (hull::R_MAX + sail::UNIFORM_TOP)),
                 direction: stream,
                 speed,
-                momentum_thickness: theta * 1.2,
+                momentum_thickness: theta,
                 initial_width: delta,
                 span: (hull::R_MAX, sail::UNIFORM_TOP),
             });
@@ -597,13 +616,30 @@ impl SuboffFlow {
         if self.inside(p) {
             return Vec3::zeros();
         }
-        self.corrected(p, self.potential.velocity_fast(*p)) * self.walls.ratio(p)
+        self.outer(p) * self.walls.ratio(p)
     }
 
     /// The outer flow at `p` (no wall layers), directly: the potential flow with the vortices,
-    /// wakes and propeller. What the grid holds.
+    /// wakes and propeller.
     pub fn outer(&self, p: &Vec3) -> Vec3 {
-        self.corrected(p, self.potential.velocity_fast(*p))
+        self.with_sail_wake(p, self.corrected(p, self.potential.velocity_fast(*p)))
+    }
+
+    /// `u` with the sail's wake deficit taken off. The wake is 1–3 cm wide over the first metre,
+    /// narrower than the grid's cells, so it is applied where the field is sampled, not gridded.
+    #[inline]
+    fn with_sail_wake(&self, p: &Vec3, u: Vec3) -> Vec3 {
+        match &self.sail_wake {
+            Some(w) => {
+                let d = w.deficit(p);
+                if d > 0.0 {
+                    u - self.stream * d.min(u.dot(&self.stream).max(0.0))
+                } else {
+                    u
+                }
+            }
+            None => u,
+        }
     }
 
     /// The viscous and propeller corrections to the potential velocity `u` at `p`.
@@ -612,13 +648,11 @@ impl SuboffFlow {
         self.corrected_with(p, u + vortices)
     }
 
-    /// The wakes' and the propeller's corrections to `u`, the potential plus vortex velocity at
-    /// `p` (the walls' layers are applied where the field is sampled: [`crate::near_wall`]).
+    /// The stern wake's and the propeller's corrections to `u`, the potential plus vortex
+    /// velocity at `p` (the walls' layers, [`crate::near_wall`], and the sail's narrow wake are
+    /// applied where the field is sampled).
     fn corrected_with(&self, p: &Vec3, mut u: Vec3) -> Vec3 {
-        let mut deficit = self.stern.deficit(p);
-        if let Some(w) = &self.sail_wake {
-            deficit += w.deficit(p);
-        }
+        let deficit = self.stern.deficit(p);
         u -= self.stream * deficit.min(u.dot(&self.stream).max(0.0));
         if let Some(d) = &self.propeller {
             u += d.induced(p);
@@ -853,7 +887,7 @@ fn arc_length(t: &[(f64, f64)], x: f64) -> Option<f64> {
 impl BodyField for SuboffFlow {
     fn relative_velocity(&self, p: &Vec3) -> Vec3 {
         match &self.grid {
-            Some(g) if g.contains(p) => g.sample(p) * self.walls.ratio(p),
+            Some(g) if g.contains(p) => self.with_sail_wake(p, g.sample(p)) * self.walls.ratio(p),
             _ => self.direct(p),
         }
     }

@@ -174,9 +174,6 @@ pub fn write_case_into(dir: &Path, spec: &CaseSpec, force: bool) -> Result<CaseI
     put("system/blockMeshDict", block_mesh::block_mesh_dict(&design));
     put("system/surfaceFeatureExtractDict", features::surface_feature_extract_dict(snappy::STL));
     put("system/snappyHexMeshDict", snappy::snappy_hex_mesh_dict(&design));
-    if let Some(t) = crate::writers::mirror::mirror_mesh_dict(&design) {
-        put("system/mirrorMeshDict", t);
-    }
     put("system/fvSchemes", schemes::fv_schemes(&design));
     put("system/fvSolution", solution::fv_solution(&design));
     put("system/controlDict", control::control_dict(&design));
@@ -287,7 +284,7 @@ mod tests {
 
         let b = read(&dir, "system/blockMeshDict");
         let blocks = b.tokens("blocks").unwrap().join(" ");
-        // Straight running is mirrored: the half y ≥ 0 has half the divisions across y.
+        // Straight running is solved on the half y ≥ 0, with half the divisions across y.
         let [nx, ny, nz] = info.mesh.divisions;
         assert!(blocks.contains(&format!("( {nx} {} {nz} )", ny / 2)), "{blocks}");
         let names: Vec<&str> =
@@ -382,13 +379,13 @@ mod tests {
     }
 
     #[test]
-    fn a_symmetric_state_is_meshed_on_one_half_and_mirrored() {
-        let dir = temp("mirror");
+    fn a_symmetric_state_is_solved_on_the_half_domain() {
+        let dir = temp("half");
         let spec = CaseSpec { cells: 20_000, ..CaseSpec::oblique(towline_vehicle::vehicle::VehicleModel::SuboffAff8, 4.0, 8.0, 0.0) };
         let info = write_case(&dir, &spec).unwrap();
-        assert!(info.manifest.mirrored);
+        assert!(info.manifest.half);
         let [_, ny, _] = info.mesh.divisions;
-        assert!(ny.is_multiple_of(2), "y = 0 must be a face of the background mesh: {ny}");
+        assert!(ny.is_multiple_of(2), "the half is the whole background mesh's half: {ny}");
         let b = read(&dir, "system/blockMeshDict");
         let vertices = b.tokens("vertices").unwrap().join(" ");
         let ys: Vec<f64> = vertices.split(['(', ')']).filter_map(|v| v.split_whitespace().nth(1).and_then(|y| y.parse().ok())).collect();
@@ -397,29 +394,22 @@ mod tests {
         assert!(ys.iter().all(|y| *y >= 0.0), "{vertices}");
         let boundary = b.tokens("boundary").unwrap().join(" ");
         assert!(boundary.contains("centreplane { type symmetryPlane ; faces ( ( 0 1 5 4 ) ) ;"), "{boundary}");
-        let m = read(&dir, "system/mirrorMeshDict");
-        assert_eq!(m.get_str("planeType"), Some("pointAndNormal"));
-        assert_eq!(m.get_vec("pointAndNormalDict/normal"), Some([0.0, -1.0, 0.0]));
-        assert_eq!(m.get_vec("pointAndNormalDict/point"), Some([0.0, 0.0, 0.0]));
         for f in ["U", "p", "k", "omega", "nut", "pPotential"] {
             assert_eq!(read(&dir, &format!("0.orig/{f}")).get_str("boundaryField/centreplane/type"), Some("symmetryPlane"), "{f}");
         }
-        let steps: Vec<&str> = info.manifest.steps.iter().map(|s| s.0.as_str()).collect();
-        let k = steps.iter().position(|s| *s == "mirrorMesh").expect("a mirrorMesh step");
-        assert_eq!((steps[k - 1], steps[k + 1]), ("snappyHexMesh", "checkMesh"));
-        assert_eq!(info.manifest.steps[k].1, ["mirrorMesh", "-overwrite"]);
-        assert!(std::fs::read_to_string(dir.join("Allrun")).unwrap().contains("step mirrorMesh mirrorMesh -overwrite"));
+        // Probes and sample lines lie inside the half, none on its boundary.
+        assert!(info.probes.iter().all(|p| p.point.y > 0.0), "{:?}", info.probes);
+        assert!(info.manifest.lines.iter().all(|l| l.start[1] > 0.0 && l.end[1] > 0.0));
 
-        // Drift, a turn and an explicit whole mesh are meshed whole.
+        // Drift, a turn and an explicit whole domain are solved whole.
         for (name, spec) in [
             ("drift", CaseSpec { cells: 20_000, ..CaseSpec::oblique(towline_vehicle::vehicle::VehicleModel::SuboffAff8, 4.0, 0.0, 5.0) }),
             ("yaw", CaseSpec { cells: 20_000, angular_velocity: Vec3::new(0.0, 0.0, 0.2), ..CaseSpec::default() }),
-            ("whole", CaseSpec { cells: 20_000, mirror: false, ..CaseSpec::default() }),
+            ("whole", CaseSpec { cells: 20_000, half_domain: false, ..CaseSpec::default() }),
         ] {
             let d = temp(name);
             let info = write_case(&d, &spec).unwrap();
-            assert!(!info.manifest.mirrored && !info.manifest.steps.iter().any(|s| s.0 == "mirrorMesh"), "{name}");
-            assert!(!d.join("system/mirrorMeshDict").exists(), "{name}");
+            assert!(!info.manifest.half, "{name}");
             assert!(read(&d, "0.orig/p").get_str("boundaryField/centreplane/type").is_none(), "{name}");
             let boundary = read(&d, "system/blockMeshDict").tokens("boundary").unwrap().join(" ");
             assert!(!boundary.contains("centreplane"), "{name}: {boundary}");

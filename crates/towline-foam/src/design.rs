@@ -22,8 +22,7 @@ pub mod patches {
     pub const OUTLET: &str = "outlet";
     /// The four lateral far-field faces.
     pub const SIDES: &str = "sides";
-    /// The centreplane y = 0 of a mirrored mesh's half (a `symmetryPlane`); after `mirrorMesh`
-    /// its faces are inside the mesh and the patch is empty.
+    /// The centreplane y = 0 of a half-domain case (a `symmetryPlane`).
     pub const CENTREPLANE: &str = "centreplane";
     /// All far-field patches.
     pub const FAR_FIELD: [&str; 3] = [INLET, OUTLET, SIDES];
@@ -92,10 +91,24 @@ pub struct Design {
     pub probes: Vec<Probe>,
     /// Resolution of the vehicle STL.
     pub stl_resolution: Resolution,
-    /// Whether the mesh is built on the half y ≥ 0 and mirrored ([`CaseSpec::mirror`] and a
-    /// mirror-symmetric state, [`is_mirror_symmetric`]).
-    pub mirrored: bool,
+    /// Whether the case is the half y ≥ 0 of the domain with the centreplane a symmetry plane
+    /// ([`CaseSpec::half_domain`] and a mirror-symmetric state, [`is_mirror_symmetric`]).
+    pub half: bool,
 }
+
+/// A point of a half-domain case on its centreplane moved 0.1 mm into the half (OpenFOAM's
+/// probes and sample sets do not find points on the boundary itself); the flow is symmetric, so
+/// the value there is the centreplane's to second order.
+pub fn off_centreplane(half: bool, p: Vec3) -> Vec3 {
+    if half && p.y.abs() < CENTREPLANE_OFFSET {
+        Vec3::new(p.x, CENTREPLANE_OFFSET, p.z)
+    } else {
+        p
+    }
+}
+
+/// How far [`off_centreplane`] moves a point, m.
+pub const CENTREPLANE_OFFSET: f64 = 1e-4;
 
 /// Whether a body state (body-frame velocity and angular velocity) is mirror-symmetric about
 /// the centreplane y = 0 of the vehicle: no sideslip, no roll rate, no yaw rate. SUBOFF itself
@@ -112,11 +125,11 @@ impl Design {
         let domain = Domain::for_onset(&onset);
         let prop = spec.propeller.map(|p| (p.centre_x, p.diameter)).unwrap_or((crate::spec::Propeller::with_thrust(0.0).centre_x, 0.262));
         let t = templates(&onset, spec.vehicle, domain.min.x, Some(prop));
-        let mirrored = spec.mirror && is_mirror_symmetric(&spec.velocity, &spec.angular_velocity) && domain.min.y == -domain.max.y;
+        let half = spec.half_domain && is_mirror_symmetric(&spec.velocity, &spec.angular_velocity) && domain.min.y == -domain.max.y;
         let mut mesh = plan(&domain, &t, wetted_area, spec.layers, spec.cells);
-        if mirrored && !mesh.divisions[1].is_multiple_of(2) {
-            // The centreplane must be a face of the background mesh: an even count across y
-            // (a symmetric domain's y = 0 is then on a face), one cell more if it was odd.
+        if half && !mesh.divisions[1].is_multiple_of(2) {
+            // The centreplane is a face of the whole background mesh (an even count across the
+            // symmetric domain), so that the half is cell for cell the whole mesh's half.
             mesh.divisions[1] += 1;
             let size = domain.size();
             mesh.background_size = (0..3).map(|k| size[k] / mesh.divisions[k] as f64).sum::<f64>() / 3.0;
@@ -141,7 +154,7 @@ impl Design {
             spec: spec.clone(),
             onset,
             domain,
-            probes: probe_set(&onset, &domain),
+            probes: probe_set(&onset, &domain).into_iter().map(|p| Probe { point: off_centreplane(half, p.point), ..p }).collect(),
             mesh,
             solver,
             free_stream: onset.at(&Vec3::zeros()),
@@ -150,7 +163,7 @@ impl Design {
             omega,
             disk,
             stl_resolution: Resolution::around(around),
-            mirrored,
+            half,
         })
     }
 }

@@ -183,10 +183,12 @@ pub struct Manifest {
     pub potential_init: bool,
     /// Whether the propeller disk needs topoSet.
     pub topo_set: bool,
-    /// Whether the mesh is built on the half y ≥ 0 and mirrored (`mirrorMesh`); absent in
-    /// cases written before mirroring existed, which were meshed whole.
+    /// Whether the case holds the half y ≥ 0 of a mirror-symmetric flow, with the centreplane a
+    /// symmetry plane (docs/openfoam.md "Symmetric states on the half domain"): its forces are
+    /// the half vehicle's ([`crate::read_forces`] gives the whole vehicle's) and an importer
+    /// mirrors its field. Absent (false) in cases meshed whole.
     #[serde(default)]
-    pub mirrored: bool,
+    pub half: bool,
     /// Ranks written to decomposeParDict.
     pub ranks: usize,
     /// The specification.
@@ -222,12 +224,7 @@ fn arr(v: &towline_core::Vec3) -> [f64; 3] {
 impl Manifest {
     /// What the case's steps depend on.
     pub fn step_inputs(&self) -> crate::steps::StepInputs<'_> {
-        crate::steps::StepInputs {
-            solver: &self.solver,
-            topo_set: self.topo_set,
-            potential_init: self.potential_init,
-            mirrored: self.mirrored,
-        }
+        crate::steps::StepInputs { solver: &self.solver, topo_set: self.topo_set, potential_init: self.potential_init }
     }
 
     /// The manifest of a design, without its steps and files (the case writer adds them).
@@ -259,7 +256,7 @@ impl Manifest {
             // iterations; the appended vehicle starts from the uniform onset instead.
             potential_init: d.solver.potential_init() && s.vehicle != towline_vehicle::vehicle::VehicleModel::SuboffAff8,
             topo_set: d.disk.is_some(),
-            mirrored: d.mirrored,
+            half: d.half,
             ranks: s.ranks,
             spec: SpecRecord {
                 velocity: arr(&s.velocity),

@@ -131,13 +131,14 @@ pub struct CaseSpec {
     /// The MPI launcher `Allrun` starts the solver with on `ranks` > 1 (`--mpirun CMD`;
     /// [`crate::launcher`]); `None`: `TOWLINE_MPIRUN`, else `mpirun`.
     pub mpirun: Option<String>,
-    /// Mesh a mirror-symmetric state (no drift, roll or yaw rate: straight running, angle of
-    /// attack, pitching) on the half y ≥ 0 and mirror it about the centreplane (`mirrorMesh`),
-    /// so that the mesh, and with it the solution, is exactly symmetric. snappyHexMesh run on
-    /// the whole domain leaves a few per cent of the cells without a mirror image, and the
-    /// steady solution then carries a side force (docs/openfoam.md "Symmetric meshes").
-    /// Default true; ignored for a state that is not symmetric.
-    pub mirror: bool,
+    /// Solve a mirror-symmetric state (no drift, roll or yaw rate: straight running, angle of
+    /// attack, pitching) on the half y ≥ 0 with the centreplane a symmetry plane: the
+    /// time-mean flow of such a state is symmetric, while a steady solution on the whole domain
+    /// leaves it, through the sail's separated trailing edge, for a lopsided one with a side
+    /// force of a fifth to a third of the resistance (docs/openfoam.md "Symmetric states on the
+    /// half domain"). `cells` is then the whole domain's resolution, of which the half holds
+    /// about half. Default true; ignored for a state that is not symmetric.
+    pub half_domain: bool,
 }
 
 impl Default for CaseSpec {
@@ -156,7 +157,7 @@ impl Default for CaseSpec {
             ranks: 1,
             layers: 3,
             mpirun: None,
-            mirror: true,
+            half_domain: true,
         }
     }
 }

@@ -3,8 +3,6 @@
 //! 1. `blockMesh` — background mesh;
 //! 2. `surfaceFeatureExtract` — vehicle feature edges;
 //! 3. `snappyHexMesh -overwrite` — castellate, snap, layers (into `constant/polyMesh`);
-//!    With a mirrored case, `mirrorMesh -overwrite` then reflects the half mesh about y = 0
-//!    ([`crate::writers::mirror`]);
 //! 4. `checkMesh` — quality report (the cell count comes from its log);
 //! 5. `topoSet` — the propeller disk's cell zone (propeller on only);
 //! 6. `copyInitial` — `0.orig/` → `0/` (done by towline itself);
@@ -72,8 +70,6 @@ pub struct StepInputs<'a> {
     pub topo_set: bool,
     /// Whether potentialFoam initialises U.
     pub potential_init: bool,
-    /// Whether the half mesh is mirrored about the centreplane.
-    pub mirrored: bool,
 }
 
 /// The steps of a case on `np` ranks (module docs), the solver started by `launcher` when `np`
@@ -84,11 +80,8 @@ pub fn plan(m: &StepInputs, np: usize, launcher: Option<&Launcher>) -> Vec<Step>
         Step::command("blockMesh", "blockMesh", &[]),
         Step::command("surfaceFeatureExtract", "surfaceFeatureExtract", &[]),
         Step::command("snappyHexMesh", "snappyHexMesh", &["-overwrite"]),
+        Step::command("checkMesh", "checkMesh", &[]),
     ];
-    if m.mirrored {
-        out.push(Step::command("mirrorMesh", "mirrorMesh", &["-overwrite"]));
-    }
-    out.push(Step::command("checkMesh", "checkMesh", &[]));
     if m.topo_set {
         out.push(Step::command("topoSet", "topoSet", &[]));
     }

@@ -99,11 +99,22 @@ pub struct ImportOptions {
     /// when the source gives the boundary conditions (OpenFOAM cases), so that samples agree with
     /// OpenFOAM's own probes; [`CellScheme::LeastSquares`] otherwise (VTK cell data).
     pub cell_scheme: Option<CellScheme>,
+    /// The data hold the half y ≥ 0 (body frame) of a flow symmetric about the plane y = 0 (a
+    /// half-domain OpenFOAM case towline wrote): a point at y < 0 takes the value at its mirror
+    /// image, with the lateral velocity reversed. Default false.
+    pub mirror_y: bool,
 }
 
 impl Default for ImportOptions {
     fn default() -> Self {
-        Self { frame: FrameConvention::body(), field: "U".into(), location: None, cloud: CloudOptions::default(), cell_scheme: None }
+        Self {
+            frame: FrameConvention::body(),
+            field: "U".into(),
+            location: None,
+            cloud: CloudOptions::default(),
+            cell_scheme: None,
+            mirror_y: false,
+        }
     }
 }
 
@@ -175,6 +186,8 @@ pub struct ImportedField {
     fallback: Arc<dyn BodyField>,
     outside: AtomicU64,
     info: FieldInfo,
+    /// [`ImportOptions::mirror_y`].
+    mirror_y: bool,
 }
 
 impl std::fmt::Debug for ImportedField {
@@ -229,7 +242,11 @@ impl ImportedField {
                 c.reach, c.neighbours
             )));
         }
-        let layout = dataset.describe();
+        let layout = if options.mirror_y {
+            format!("{}, the half y ≥ 0 of a flow symmetric about y = 0 (mirrored for y < 0)", dataset.describe())
+        } else {
+            dataset.describe()
+        };
         let pressure = match (&dataset, pressure) {
             (Dataset::Mesh { mesh, at: Location::Cells, .. }, Some(p)) if p.len() == mesh.n_cells => {
                 Some(place_pressure(mesh, &p, &options.frame).map_err(|m| ImportError::invalid(&info.path, m))?)
@@ -238,13 +255,16 @@ impl ImportedField {
         };
         let interp = place(dataset, options, fallback.as_ref()).map_err(|m| ImportError::invalid(&info.path, m))?;
         let info = FieldInfo { source: info, layout, scheme: interp.scheme(), bounds: interp.bounds(), frame: options.frame };
-        Ok(Self { interp, pressure, fallback, outside: AtomicU64::new(0), info })
+        Ok(Self { interp, pressure, fallback, outside: AtomicU64::new(0), info, mirror_y: options.mirror_y })
     }
 
     /// The interpolated velocity at body-frame point `p` (m), or `None` outside the data. Does not
     /// count.
     #[inline]
     pub fn sample(&self, p: &Vec3) -> Option<Vec3> {
+        if self.mirror_y && p.y < 0.0 {
+            return self.interp.sample(&Vec3::new(p.x, -p.y, p.z)).map(|u| Vec3::new(u.x, -u.y, u.z));
+        }
         self.interp.sample(p)
     }
 
@@ -252,7 +272,8 @@ impl ImportedField {
     /// point `x` (m), or `None` outside the data or when the source has no pressure field.
     #[inline]
     pub fn pressure(&self, x: &Vec3) -> Option<f64> {
-        self.pressure.as_ref().and_then(|i| i.sample(x)).map(|v| v.x)
+        let x = if self.mirror_y && x.y < 0.0 { Vec3::new(x.x, -x.y, x.z) } else { *x };
+        self.pressure.as_ref().and_then(|i| i.sample(&x)).map(|v| v.x)
     }
 
     /// Whether the source carried a pressure field.
@@ -262,7 +283,7 @@ impl ImportedField {
 
     /// Whether `p` lies inside the data.
     pub fn contains(&self, p: &Vec3) -> bool {
-        self.interp.sample(p).is_some()
+        self.sample(p).is_some()
     }
 
     /// How many [`BodyField::relative_velocity`] calls fell outside the data since construction or
@@ -290,7 +311,7 @@ impl ImportedField {
 impl BodyField for ImportedField {
     #[inline]
     fn relative_velocity(&self, p: &Vec3) -> Vec3 {
-        match self.interp.sample(p) {
+        match self.sample(p) {
             Some(u) => u,
             None => {
                 self.outside.fetch_add(1, Ordering::Relaxed);

@@ -82,9 +82,9 @@ pub struct FoamCaseArgs {
     /// else mpirun (docs/openfoam.md "MPI").
     #[arg(long, value_name = "CMD")]
     pub mpirun: Option<String>,
-    /// Mesh the whole domain even when the state is mirror-symmetric (straight running, angle
-    /// of attack); by default such a state is meshed on the half y ≥ 0 and mirrored, which makes
-    /// the mesh exactly symmetric (docs/openfoam.md "Symmetric meshes").
+    /// Solve the whole domain even when the state is mirror-symmetric (straight running, angle
+    /// of attack); by default such a state is solved on the half y ≥ 0 with the centreplane a
+    /// symmetry plane (docs/openfoam.md "Symmetric states on the half domain").
     #[arg(long)]
     pub full_mesh: bool,
     /// Override a scenario key, e.g. --set vehicle.speed=3.05.

@@ -53,7 +53,8 @@ fn behind_the_sail_the_centreplane_flow_is_symmetric_and_its_layers_carry_the_vo
     for r in &rows {
         assert!(r[6].abs() < 1e-9 && r[8].abs() < 1e-6 && r[10].abs() < 1e-6, "not symmetric at x = {}, z = {}: {:?}", r[2], r[4], r);
     }
-    // The hull's boundary layer shears the flow: its vorticity, about U/δ, far exceeds that
+    // The hull's boundary layer shears the flow: 3 cm off the hull top, in the outer part of
+    // the layer (δ ≈ 4–6 cm there), its profile's du/dn is several 1/s, far above the vorticity
     // 10 cm above the sail, beyond the sail's own edges (more than 0.3 m aft).
     let mean = |line: f64, f: &dyn Fn(&Vec<f64>) -> f64| {
         let v: Vec<f64> = on(line).filter(|r| x0 - r[2] > 0.3).map(f).collect();
@@ -61,7 +62,7 @@ fn behind_the_sail_the_centreplane_flow_is_symmetric_and_its_layers_carry_the_vo
     };
     let (in_layer, above) = (mean(0.0, &|r| r[11]), mean(2.0, &|r| r[11]));
     println!("mean vorticity beyond 0.3 m aft: {in_layer:.2} 1/s at 3 cm, {above:.2} 1/s at 30 cm above the hull top");
-    assert!(in_layer > 10.0 && in_layer > 10.0 * above, "layer {in_layer} 1/s against {above} 1/s above the sail");
+    assert!(in_layer > 3.0 && in_layer > 100.0 * above, "layer {in_layer} 1/s against {above} 1/s above the sail");
     // The sail's wake recovers downstream: at 1.5 m aft the stream inside the span is faster
     // than 0.1 m aft, and above the sail it is the free stream within 5%.
     let speed = |r: &Vec<f64>| (r[5] * r[5] + r[6] * r[6] + r[7] * r[7]).sqrt() / 4.0;

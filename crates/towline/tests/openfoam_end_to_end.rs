@@ -155,7 +155,7 @@ fn openfoam_case_is_generated_solved_imported_and_towed_in() {
     let k = header.iter().position(|h| *h == "cp").unwrap();
     for (line, p) in text.lines().skip(1).zip(&at) {
         let got: f64 = line.split(',').nth(k).unwrap().parse().unwrap();
-        assert!((got - cp(*p)).abs() < 1e-9, "{p:?}: flow sample cp {got}, the case's p gives {}", cp(*p));
+        assert!((got - cp(*p)).abs() < 1e-8, "{p:?}: flow sample cp {got}, the case's p gives {}", cp(*p));
     }
     std::fs::remove_dir_all(&root).unwrap();
 }

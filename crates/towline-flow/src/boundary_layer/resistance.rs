@@ -76,8 +76,12 @@ pub struct Resistance {
     pub friction: f64,
     /// Pressure (form) drag = total − friction, N.
     pub pressure: f64,
-    /// Total viscous drag from the Squire–Young relation, N.
+    /// Total viscous drag, N: the Squire–Young relation's, or (1 + k) × friction where a form
+    /// factor k replaces it ([`Resistance::with_form_factor`]).
     pub total: f64,
+    /// The Squire–Young relation's total at the closure, N (kept when a form factor sets the
+    /// total).
+    pub squire_young: f64,
     /// Wetted area of the whole body, m².
     pub wetted_area: f64,
     /// Total drag coefficient D/(½ρU∞²S_wet).
@@ -88,6 +92,17 @@ pub struct Resistance {
     pub closure: Closure,
     /// The layer's separation, if any.
     pub separation: Option<Separation>,
+}
+
+impl Resistance {
+    /// The resistance with the pressure (form) drag set to `k` times the friction drag, the
+    /// total to (1 + k) times it (the ITTC-1978 form-factor convention), the Squire–Young total
+    /// kept in [`Resistance::squire_young`].
+    pub fn with_form_factor(self, k: f64) -> Self {
+        let pressure = k * self.friction;
+        let total = self.friction + pressure;
+        Self { pressure, total, ct: self.cf * (1.0 + k), ..self }
+    }
 }
 
 /// The Squire–Young drag D = ρ U∞² 2π r θ (U_e/U∞)^((H + 5)/2), N, of the layer at `station`,
@@ -153,6 +168,7 @@ pub fn resistance(edge: &EdgeVelocity, bl: &BoundaryLayerSolution, rule: Closure
         friction,
         pressure: total - friction,
         total,
+        squire_young: total,
         wetted_area,
         ct: total / q,
         cf: friction / q,

@@ -1,4 +1,5 @@
-//! [`read_forces`]: the vehicle's force from the `forces` function object,
+//! [`read_forces`]: the vehicle's force from the `forces` function object (for a half-domain
+//! case, the whole vehicle's: [`Forces::whole_of_half`]),
 //! `postProcessing/forces/<t0>/force.dat` (one folder per start time; a resumed solve adds
 //! one), N, body frame.
 //!
@@ -28,6 +29,20 @@ pub struct Forces {
 }
 
 impl Forces {
+    /// The whole vehicle's forces from those on the half y ≥ 0 of a mirror-symmetric flow: the
+    /// half and its mirror image, F + M F with M = diag(1, −1, 1) (the lateral force cancels),
+    /// and for the moment, a pseudovector, M' = −M M (only the pitching moment remains).
+    pub fn whole_of_half(&self) -> Forces {
+        let f = |v: Vec3| Vec3::new(2.0 * v.x, 0.0, 2.0 * v.z);
+        Forces {
+            iteration: self.iteration,
+            total: f(self.total),
+            pressure: f(self.pressure),
+            viscous: f(self.viscous),
+            moment: self.moment.map(|m| Vec3::new(0.0, 2.0 * m.y, 0.0)),
+        }
+    }
+
     /// Resistance R = −Fx, N (module docs).
     pub fn resistance(&self) -> f64 {
         -self.total.x
@@ -139,6 +154,9 @@ pub fn read_force_history(dir: &Path) -> Result<ForceHistory> {
     if rows.is_empty() {
         return Err(FoamError::Output { path: base, reason: "force.dat has no data rows".into() });
     }
+    if crate::Manifest::read(dir).is_ok_and(|m| m.half) {
+        rows = rows.iter().map(Forces::whole_of_half).collect();
+    }
     Ok(ForceHistory { rows })
 }
 
@@ -171,6 +189,16 @@ mod tests {
         assert!((f.resistance() - 325.192446).abs() < 1e-9);
         assert!((f.pressure_resistance() + f.friction_resistance() - f.resistance()).abs() < 1e-6);
         assert!((f.drag_along(&Vec3::new(-4.0, 0.0, 0.0)) - f.resistance()).abs() < 1e-9);
+        // The half vehicle and its mirror image: forces doubled in x and z, no side force; of
+        // the moment (a pseudovector) only the pitching part remains, doubled.
+        let half = Forces { moment: Some(Vec3::new(1.0, 2.0, 3.0)), ..f };
+        let w = half.whole_of_half();
+        assert_eq!(
+            (w.total, w.pressure, w.viscous),
+            (Vec3::new(2.0 * total.x, 0.0, 2.0 * total.z), Vec3::new(2.0 * p.x, 0.0, 2.0 * p.z), Vec3::new(2.0 * v.x, 0.0, 2.0 * v.z))
+        );
+        assert_eq!(w.moment, Some(Vec3::new(0.0, 4.0, 0.0)));
+        assert_eq!(w.resistance(), 2.0 * f.resistance());
     }
 
     #[test]

@@ -24,6 +24,7 @@ use command::{CommandRunner, SystemRunner};
 use progress::{Progress, SolverProgress};
 use std::path::Path;
 use std::time::Instant;
+use towline_core::Vec3;
 
 /// Lines of a failing step's log quoted in the error.
 pub const TAIL_LINES: usize = 20;
@@ -228,7 +229,11 @@ fn run_step(
             let mut parser = step.solver.then(|| SolverLog::new(end));
             let exit = {
                 let mut on_line = |line: &str| {
-                    if let Some(done) = parser.as_mut().and_then(|p| p.feed(line)) {
+                    if let Some(mut done) = parser.as_mut().and_then(|p| p.feed(line)) {
+                        // A half-domain case logs the half vehicle's force.
+                        if m.half {
+                            done.force = done.force.map(|f| Vec3::new(2.0 * f.x, 0.0, 2.0 * f.z));
+                        }
                         emit(opts, Progress::Solver(done));
                     }
                 };
@@ -327,22 +332,11 @@ mod tests {
         let report = run_case_with(&dir, opts, &mut fake).unwrap();
         assert_eq!(
             programs(&fake),
-            [
-                "blockMesh",
-                "surfaceFeatureExtract",
-                "snappyHexMesh",
-                "mirrorMesh",
-                "checkMesh",
-                "topoSet",
-                "potentialFoam",
-                "simpleFoam",
-                "postProcess"
-            ]
+            ["blockMesh", "surfaceFeatureExtract", "snappyHexMesh", "checkMesh", "topoSet", "potentialFoam", "simpleFoam", "postProcess"]
         );
         assert_eq!(fake.calls[2], ["snappyHexMesh", "-overwrite"]);
-        assert_eq!(fake.calls[3], ["mirrorMesh", "-overwrite"]);
-        assert_eq!(fake.calls[6], ["potentialFoam", "-writephi", "-pName", "pPotential"]);
-        assert_eq!(report.steps.len(), 10);
+        assert_eq!(fake.calls[5], ["potentialFoam", "-writephi", "-pName", "pPotential"]);
+        assert_eq!(report.steps.len(), 9);
         assert!(report.steps.iter().all(|s| matches!(s.outcome, StepOutcome::Ran(_))));
         for s in &report.steps {
             assert!(markers::is_done(&dir, &s.name), "{}", s.name);
@@ -352,12 +346,13 @@ mod tests {
         assert!(dir.join("0/U").is_file() && dir.join("0/pPotential").is_file());
         let solver: Vec<&SolverProgress> = events.iter().filter_map(|e| if let Progress::Solver(s) = e { Some(s) } else { None }).collect();
         assert_eq!(solver.iter().map(|s| s.iteration).collect::<Vec<_>>(), [1, 2, 3]);
-        assert_eq!(solver[2].force.unwrap().x, -103.5);
+        // Straight running is a half-domain case: progress shows the whole vehicle, twice the log.
+        assert_eq!(solver[2].force.unwrap().x, -207.0);
         assert_eq!(solver[1].residuals, [("p".to_string(), 0.05)]);
         assert_eq!(report.solver.as_ref().unwrap().iteration, 3);
         let started = events.iter().filter(|e| matches!(e, Progress::StepStarted { .. })).count();
         let finished = events.iter().filter(|e| matches!(e, Progress::StepFinished { .. })).count();
-        assert_eq!((started, finished), (10, 10));
+        assert_eq!((started, finished), (9, 9));
         let _ = std::fs::remove_dir_all(&dir);
     }
 
@@ -393,7 +388,7 @@ mod tests {
         };
         let report = run_case_with(&dir, opts, &mut fake).unwrap();
         assert_eq!(skipped, ["blockMesh", "surfaceFeatureExtract"]);
-        assert_eq!(programs(&fake), ["snappyHexMesh", "mirrorMesh", "checkMesh", "potentialFoam", "simpleFoam", "postProcess"]);
+        assert_eq!(programs(&fake), ["snappyHexMesh", "checkMesh", "potentialFoam", "simpleFoam", "postProcess"]);
         assert_eq!(report.steps[0].outcome, StepOutcome::Skipped);
 
         // Everything done: a resume runs nothing.
@@ -412,7 +407,7 @@ mod tests {
         std::fs::create_dir_all(dir.join("processor0")).unwrap();
         let mut fake = FakeRunner::default();
         run_case_with(&dir, RunOptions::default(), &mut fake).unwrap();
-        assert_eq!(fake.calls.len(), 8);
+        assert_eq!(fake.calls.len(), 7);
         assert!(!dir.join("100").exists() && !dir.join("processor0").exists());
         let _ = std::fs::remove_dir_all(&dir);
     }
@@ -424,9 +419,9 @@ mod tests {
         let open_mpi_as_root = Launcher::classify(vec!["mpirun".into()], "mpirun", || true, true);
         run_case_with(&dir, RunOptions { np: 2, launcher: Some(open_mpi_as_root), ..RunOptions::default() }, &mut fake).unwrap();
         let p = programs(&fake);
-        assert_eq!(p[5..], ["potentialFoam", "decomposePar", "mpirun", "reconstructPar", "postProcess"]);
-        assert_eq!(fake.calls[7], ["mpirun", "--allow-run-as-root", "-np", "2", "simpleFoam", "-parallel"]);
-        assert_eq!(fake.calls[8], ["reconstructPar", "-latestTime"]);
+        assert_eq!(p[4..], ["potentialFoam", "decomposePar", "mpirun", "reconstructPar", "postProcess"]);
+        assert_eq!(fake.calls[6], ["mpirun", "--allow-run-as-root", "-np", "2", "simpleFoam", "-parallel"]);
+        assert_eq!(fake.calls[7], ["reconstructPar", "-latestTime"]);
         let d = crate::dict::parse::parse(&std::fs::read_to_string(dir.join("system/decomposeParDict")).unwrap()).unwrap();
         assert_eq!(d.get_f64("numberOfSubdomains"), Some(2.0));
         assert_eq!(d.get_str("method"), Some("hierarchical"));

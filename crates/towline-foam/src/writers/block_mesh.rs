@@ -1,8 +1,8 @@
 //! `system/blockMeshDict`: one hex block over the domain with cubic-ish cells of the plan's
 //! background size, and the far-field patches `inlet` (x max, ahead of the bow), `outlet`
-//! (x min, behind the tail) and `sides` (the four lateral faces). A mirrored case
-//! ([`Design::mirrored`]) has the half y ≥ 0 only, with half the divisions across y, and its
-//! y = 0 face is the `centreplane` symmetry plane that `mirrorMesh` later closes.
+//! (x min, behind the tail) and `sides` (the four lateral faces). A half-domain case
+//! ([`Design::half`]) has the half y ≥ 0 only, with half the divisions across y, and its y = 0
+//! face is the `centreplane` symmetry plane.
 
 use crate::design::{patches, Design};
 use crate::dict::format::vector;
@@ -13,7 +13,7 @@ use towline_core::Vec3;
 pub fn block_mesh_dict(d: &Design) -> String {
     let (mut a, b) = (d.domain.min, d.domain.max);
     let [nx, mut ny, nz] = d.mesh.divisions;
-    if d.mirrored {
+    if d.half {
         a.y = 0.0;
         ny /= 2;
     }
@@ -33,7 +33,7 @@ pub fn block_mesh_dict(d: &Design) -> String {
     // Faces: y min (0 1 5 4), y max (3 7 6 2), z min (0 3 2 1), z max (4 5 6 7).
     let mut boundary =
         Dict::new().with(patches::INLET, patch("patch", &["(1 2 6 5)"])).with(patches::OUTLET, patch("patch", &["(0 4 7 3)"]));
-    if d.mirrored {
+    if d.half {
         boundary.push(patches::SIDES, patch("patch", &["(3 7 6 2)", "(0 3 2 1)", "(4 5 6 7)"]));
         boundary.push(patches::CENTREPLANE, patch("symmetryPlane", &["(0 1 5 4)"]));
     } else {

@@ -11,8 +11,8 @@
 //! | omega | `inletOutlet`, ω∞ | `omegaWallFunction` |
 //! | nut | `calculated` | `nutUSpaldingWallFunction` (valid across y⁺) |
 //!
-//! A mirrored case ([`Design::mirrored`]) also has the `centreplane` patch, `symmetryPlane` in
-//! every field (empty once `mirrorMesh` has closed it, but named, as OpenFOAM requires).
+//! A half-domain case ([`Design::half`]) also has the `centreplane` patch, `symmetryPlane` in
+//! every field.
 //!
 //! A sixth file, `pPotential`, only gives potentialFoam its boundary types (see
 //! [`POTENTIAL_PRESSURE`]).
@@ -33,10 +33,10 @@ fn field_file(name: &str, class: &str, dimensions: &str, internal: &str, boundar
     (name.to_string(), file(Header { class, location: "0", object: name }, &body))
 }
 
-/// The far-field patches with `entry`, after the centreplane of a mirrored case.
+/// The far-field patches with `entry`, after the centreplane of a half-domain case.
 fn far_field(d: &Design, entry: Dict) -> Dict {
     let mut b = Dict::new();
-    if d.mirrored {
+    if d.half {
         b.push(patches::CENTREPLANE, Dict::new().with("type", "symmetryPlane"));
     }
     for p in patches::FAR_FIELD {
@@ -124,7 +124,7 @@ pub const POTENTIAL_PRESSURE: &str = "pPotential";
 fn potential_pressure(d: &Design) -> FieldFile {
     let zg = Dict::new().with("type", "zeroGradient");
     let mut b = Dict::new();
-    if d.mirrored {
+    if d.half {
         b.push(patches::CENTREPLANE, Dict::new().with("type", "symmetryPlane"));
     }
     let b = b

@@ -71,13 +71,15 @@ pub fn lines(d: &Design) -> Vec<(String, Vec3, Vec3, usize)> {
     let start = tail + 0.02 * d.onset.direction_at(&tail);
     let xs = -sail::TRAILING_EDGE - 0.5;
     let x75 = -0.75 * l;
+    let c = |p: Vec3| crate::design::off_centreplane(d.half, p);
+    let (start, end) = (c(start), c(end));
     vec![
         ("sternWake".to_string(), start, end, 200),
-        ("sailWakeProfile".to_string(), Vec3::new(xs, 0.0, hull::R_MAX + 0.002), Vec3::new(xs, 0.0, hull::R_MAX + 0.8), 100),
+        ("sailWakeProfile".to_string(), c(Vec3::new(xs, 0.0, hull::R_MAX + 0.002)), c(Vec3::new(xs, 0.0, hull::R_MAX + 0.8)), 100),
         (
             "hullTopProfile".to_string(),
-            Vec3::new(x75, 0.0, hull::radius(0.75 * l) + 0.002),
-            Vec3::new(x75, 0.0, hull::radius(0.75 * l) + 0.5),
+            c(Vec3::new(x75, 0.0, hull::radius(0.75 * l) + 0.002)),
+            c(Vec3::new(x75, 0.0, hull::radius(0.75 * l) + 0.5)),
             100,
         ),
     ]

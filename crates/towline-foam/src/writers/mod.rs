@@ -8,7 +8,6 @@ pub mod features;
 pub mod fields;
 pub mod functions;
 pub mod fv_options;
-pub mod mirror;
 pub mod properties;
 pub mod schemes;
 pub mod scripts;

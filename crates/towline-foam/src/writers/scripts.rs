@@ -48,7 +48,7 @@ mod tests {
 
     #[test]
     fn allrun_runs_every_step_in_order_and_is_valid_shell() {
-        let inputs = StepInputs { solver: "simpleFoam", topo_set: true, potential_init: true, mirrored: false };
+        let inputs = StepInputs { solver: "simpleFoam", topo_set: true, potential_init: true };
         let launcher = Launcher::classify(vec!["srun".into()], "srun", || false, false);
         let steps = plan(&inputs, 4, Some(&launcher));
         let text = allrun(&steps);

@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""The built-in flow against an OpenFOAM solution where the hull-top cables live (issue 13
+items 1 and 2): a lattice over the hull top and behind the sail, AFF-8 straight at 4 m/s
+without the propeller, both sampled with `towline flow sample` (relative velocity, body frame).
+
+Lattice: stations x/L 0.10-0.95 every 0.025; lateral offsets y = 0, +-0.05, +-0.1, +-0.2 m;
+heights d = 1, 2, 3, 5, 8, 12, 20, 30, 45 cm above the hull surface on the vertical through
+(x, y). Points inside the vehicle in either field are left out. Reported: RMS |du|/U of the
+built-in field and of a uniform stream against OpenFOAM, overall and by distance from the
+wall (< 2 cm, 2-8 cm, >= 8 cm), within 8 cm of the hull, and in the sail's wake (from its
+trailing edge 1 m aft, |y| <= 0.05 m, within its span); the mean u/U on the centreplane lines 1,
+2, 5 and 10 cm above the hull top aft of the sail; and the profile 0.1 m behind the sail.
+Writes OUT/lattice.md. Standard library only.
+
+    python3 scripts/hull_top_lattice.py [OUT] [CASE]     (CASE: default OUT/aff8-4-no-propeller)
+"""
+import csv, math, os, subprocess, sys
+
+OUT = sys.argv[1] if len(sys.argv) > 1 else "out/foam-validation"
+CASE = sys.argv[2] if len(sys.argv) > 2 else os.path.join(OUT, "aff8-4-no-propeller")
+T = os.environ.get("TOWLINE", "target/release/towline")
+U, L, RMAX = 4.0, 4.356, 0.254
+SAIL_LE, SAIL_TE, SAIL_TOP = 3.032986 * 0.3048, 4.241319 * 0.3048, 1.507813 * 0.3048
+env = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"))
+
+
+def hull_radius(s):
+    """Groves hull radius at s m aft of the nose."""
+    ft = 0.3048
+    x = s / ft
+    rm = 5.0 / 6.0
+    if x <= 0 or x >= 14.291667:
+        return 0.0
+    if x <= 3.333333:
+        a = 0.3 * x - 1
+        v = 1.126395101 * x * a ** 4 + 0.442874707 * x * x * a ** 3 + 1 - a ** 4 * (1.2 * x + 1)
+        return rm * max(v, 0) ** (1 / 2.1) * ft
+    if x <= 10.645833:
+        return rm * ft
+    if x <= 13.979167:
+        xi = (13.979167 - x) / 3.333333
+        rh = 0.1175
+        k0, k1 = 10.0, 44.6244
+        v = rh * rh + rh * k0 * xi * xi + (20 - 20 * rh * rh - 4 * rh * k0 - 0.333333 * k1) * xi ** 3 \
+            + (-45 + 45 * rh * rh + 6 * rh * k0 + k1) * xi ** 4 + (36 - 36 * rh * rh - 4 * rh * k0 - k1) * xi ** 5 \
+            + (-10 + 10 * rh * rh + rh * k0 + 0.333333 * k1) * xi ** 6
+        return rm * math.sqrt(max(v, 0)) * ft
+    return 0.0
+
+
+def scenario(path, flow):
+    with open(path, "w") as f:
+        f.write(f'name = "lattice"\n[vehicle]\nmodel = "suboff-aff8"\nspeed = {U}\n[flow]\n{flow}\n')
+    return path
+
+
+def sample(sc, points, tag):
+    pts, res = os.path.join(OUT, f"lattice-points.csv"), os.path.join(OUT, f"lattice-{tag}.csv")
+    with open(pts, "w") as f:
+        f.write("x,y,z\n" + "".join(f"{x},{y},{z}\n" for x, y, z in points))
+    subprocess.run([T, "flow", "sample", sc, "--points", pts, "--out", res, "--force"], env=env, check=True, capture_output=True)
+    with open(res) as f:
+        return [r for r in csv.DictReader(f)]
+
+
+points, meta = [], []
+for i in range(35):
+    xl = 0.10 + 0.025 * i
+    s = xl * L
+    r = hull_radius(s)
+    for y in [0.0, 0.05, -0.05, 0.1, -0.1, 0.2, -0.2]:
+        if abs(y) >= r:
+            continue
+        top = math.sqrt(r * r - y * y)
+        for d in [0.01, 0.02, 0.03, 0.05, 0.08, 0.12, 0.2, 0.3, 0.45]:
+            points.append((-s, y, top + d))
+            meta.append((xl, s, y, d, top + d))
+builtin = sample(scenario(os.path.join(OUT, "lattice-builtin.toml"), 'model = "suboff"\npropeller = false'), points, "builtin")
+foam = sample(scenario(os.path.join(OUT, "lattice-openfoam.toml"), f'model = "openfoam"\ncase = "{os.path.abspath(CASE)}"'), points, "openfoam")
+
+rows = []
+for m, b, f in zip(meta, builtin, foam):
+    if b["inside"] != "0" or f["inside"] != "0":
+        continue
+    ub = [float(b[k]) for k in "uvw"]
+    uf = [float(f[k]) for k in "uvw"]
+    du = math.sqrt(sum((p - q) ** 2 for p, q in zip(ub, uf))) / U
+    dun = math.sqrt((-U - uf[0]) ** 2 + uf[1] ** 2 + uf[2] ** 2) / U
+    xl, s, y, d, z = m
+    wake = SAIL_TE < s < SAIL_TE + 1.0 and abs(y) <= 0.05 and z <= SAIL_TOP
+    rows.append({"xl": xl, "s": s, "y": y, "d": d, "z": z, "du": du, "uniform": dun, "wake": wake, "ub": ub, "uf": uf})
+
+
+def rms(sel, key):
+    v = [r[key] for r in rows if sel(r)]
+    return (math.sqrt(sum(e * e for e in v) / len(v)) if v else float("nan")), len(v)
+
+
+md = ["# Built-in flow against OpenFOAM over the hull top (issue 13 items 1, 2)\n",
+      f"OpenFOAM case `{CASE}`; produced by `python3 scripts/hull_top_lattice.py`.\n",
+      "\n| region | points | built-in RMS abs(du)/U | uniform stream |", "|---|---|---|---|"]
+for name, sel in [
+    ("all", lambda r: True),
+    ("d < 2 cm", lambda r: r["d"] < 0.02 - 1e-9),
+    ("2 cm <= d < 8 cm", lambda r: 0.02 - 1e-9 <= r["d"] < 0.08 - 1e-9),
+    ("d >= 8 cm", lambda r: r["d"] >= 0.08 - 1e-9),
+    ("within 8 cm of the hull", lambda r: r["d"] < 0.08 + 1e-9),
+    ("sail wake", lambda r: r["wake"]),
+    ("within 8 cm, outside the sail wake", lambda r: r["d"] < 0.08 + 1e-9 and not r["wake"]),
+]:
+    (a, n), (b, _) = rms(sel, "du"), rms(sel, "uniform")
+    md.append(f"| {name} | {n} | {a:.4f} | {b:.4f} |")
+
+md.append("\n## Centreplane lines above the hull top, aft of the sail (x/L 0.35-0.85): mean u/U\n\n| height | built-in | OpenFOAM | built-in - OpenFOAM (mean) | RMS |\n|---|---|---|---|---|")
+for d in [0.01, 0.02, 0.05, 0.08]:
+    sel = [r for r in rows if r["y"] == 0.0 and abs(r["d"] - d) < 1e-9 and 0.35 <= r["xl"] <= 0.85 + 1e-9]
+    if sel:
+        ub = sum(-r["ub"][0] for r in sel) / len(sel) / U
+        uf = sum(-r["uf"][0] for r in sel) / len(sel) / U
+        e = math.sqrt(sum(((r["uf"][0] - r["ub"][0]) / U) ** 2 for r in sel) / len(sel))
+        md.append(f"| {100 * d:.0f} cm | {ub:.3f} | {uf:.3f} | {ub - uf:+.3f} | {e:.3f} |")
+
+# Right behind the sail.
+pts = [(-(SAIL_TE + 0.1), 0.0, RMAX + h) for h in [0.01, 0.02, 0.05, 0.08, 0.12, 0.16, 0.2, 0.25, 0.3]]
+b = sample(scenario(os.path.join(OUT, "lattice-builtin.toml"), 'model = "suboff"\npropeller = false'), pts, "behind-builtin")
+f = sample(scenario(os.path.join(OUT, "lattice-openfoam.toml"), f'model = "openfoam"\ncase = "{os.path.abspath(CASE)}"'), pts, "behind-openfoam")
+md.append("\n## 0.1 m behind the sail's trailing edge, centreplane: u/U\n\n| z - R (m) | built-in | OpenFOAM | difference |\n|---|---|---|---|")
+worst = 0.0
+for p, rb, rf in zip(pts, b, f):
+    ub, uf = -float(rb["u"]) / U, -float(rf["u"]) / U
+    worst = max(worst, abs(ub - uf)) if p[2] - RMAX >= 0.02 else worst
+    md.append(f"| {p[2] - RMAX:.2f} | {ub:.3f} | {uf:.3f} | {ub - uf:+.3f} |")
+md.append(f"\nLargest difference from 2 cm above the hull up: {worst:.3f} U.\n")
+open(os.path.join(OUT, "lattice.md"), "w").write("\n".join(md) + "\n")
+print("\n".join(md))
