@@ -4,7 +4,7 @@ items 1 and 2): a lattice over the hull top and behind the sail, AFF-8 straight 
 without the propeller, both sampled with `towline flow sample` (relative velocity, body frame).
 
 Lattice: stations x/L 0.10-0.95 every 0.025; lateral offsets y = 0, +-0.05, +-0.1, +-0.2 m;
-heights d = 1, 2, 3, 5, 8, 12, 20, 30, 45 cm above the hull surface on the vertical through
+heights d = 1, 2, 3, 5, 8, 10, 12, 20, 30, 45 cm above the hull surface on the vertical through
 (x, y). Points inside the vehicle in either field are left out. Reported: RMS |du|/U of the
 built-in field and of a uniform stream against OpenFOAM, overall and by distance from the
 wall (< 2 cm, 2-8 cm, >= 8 cm), within 8 cm of the hull, and in the sail's wake (from its
@@ -12,12 +12,17 @@ trailing edge 1 m aft, |y| <= 0.05 m, within its span); the mean u/U on the cent
 2, 5 and 10 cm above the hull top aft of the sail; and the profile 0.1 m behind the sail.
 Writes OUT/lattice.md. Standard library only.
 
-    python3 scripts/hull_top_lattice.py [OUT] [CASE]     (CASE: default OUT/aff8-4-no-propeller)
+    python3 scripts/hull_top_lattice.py [OUT] [CASE] [COARSER]
+
+CASE defaults to OUT/aff8-4-no-propeller. With COARSER (another OpenFOAM case of the same
+state, e.g. OUT/aff8-4-no-propeller-250k) the table gets a column with COARSER's own RMS
+difference from CASE: how far the RANS reference itself moves with its resolution.
 """
 import csv, math, os, subprocess, sys
 
 OUT = sys.argv[1] if len(sys.argv) > 1 else "out/foam-validation"
 CASE = sys.argv[2] if len(sys.argv) > 2 else os.path.join(OUT, "aff8-4-no-propeller")
+COARSER = sys.argv[3] if len(sys.argv) > 3 else None
 T = os.environ.get("TOWLINE", "target/release/towline")
 U, L, RMAX = 4.0, 4.356, 0.254
 SAIL_LE, SAIL_TE, SAIL_TOP = 3.032986 * 0.3048, 4.241319 * 0.3048, 1.507813 * 0.3048
@@ -72,23 +77,26 @@ for i in range(35):
         if abs(y) >= r:
             continue
         top = math.sqrt(r * r - y * y)
-        for d in [0.01, 0.02, 0.03, 0.05, 0.08, 0.12, 0.2, 0.3, 0.45]:
+        for d in [0.01, 0.02, 0.03, 0.05, 0.08, 0.10, 0.12, 0.2, 0.3, 0.45]:
             points.append((-s, y, top + d))
             meta.append((xl, s, y, d, top + d))
 builtin = sample(scenario(os.path.join(OUT, "lattice-builtin.toml"), 'model = "suboff"\npropeller = false'), points, "builtin")
 foam = sample(scenario(os.path.join(OUT, "lattice-openfoam.toml"), f'model = "openfoam"\ncase = "{os.path.abspath(CASE)}"'), points, "openfoam")
+coarse = sample(scenario(os.path.join(OUT, "lattice-coarser.toml"), f'model = "openfoam"\ncase = "{os.path.abspath(COARSER)}"'), points, "coarser") if COARSER else None
 
 rows = []
-for m, b, f in zip(meta, builtin, foam):
-    if b["inside"] != "0" or f["inside"] != "0":
+for i, (m, b, f) in enumerate(zip(meta, builtin, foam)):
+    if b["inside"] != "0" or f["inside"] != "0" or (coarse and coarse[i]["inside"] != "0"):
         continue
+    uc = [float(coarse[i][k]) for k in "uvw"] if coarse else None
     ub = [float(b[k]) for k in "uvw"]
     uf = [float(f[k]) for k in "uvw"]
     du = math.sqrt(sum((p - q) ** 2 for p, q in zip(ub, uf))) / U
     dun = math.sqrt((-U - uf[0]) ** 2 + uf[1] ** 2 + uf[2] ** 2) / U
     xl, s, y, d, z = m
     wake = SAIL_TE < s < SAIL_TE + 1.0 and abs(y) <= 0.05 and z <= SAIL_TOP
-    rows.append({"xl": xl, "s": s, "y": y, "d": d, "z": z, "du": du, "uniform": dun, "wake": wake, "ub": ub, "uf": uf})
+    dc = math.sqrt(sum((p - q) ** 2 for p, q in zip(uc, uf))) / U if uc else float("nan")
+    rows.append({"xl": xl, "s": s, "y": y, "d": d, "z": z, "du": du, "uniform": dun, "coarser": dc, "wake": wake, "ub": ub, "uf": uf})
 
 
 def rms(sel, key):
@@ -98,7 +106,7 @@ def rms(sel, key):
 
 md = ["# Built-in flow against OpenFOAM over the hull top (issue 13 items 1, 2)\n",
       f"OpenFOAM case `{CASE}`; produced by `python3 scripts/hull_top_lattice.py`.\n",
-      "\n| region | points | built-in RMS abs(du)/U | uniform stream |", "|---|---|---|---|"]
+      f"\n| region | points | built-in RMS abs(du)/U | uniform stream | {('`' + os.path.basename(COARSER) + '`') if COARSER else 'coarser RANS'} |", "|---|---|---|---|---|"]
 for name, sel in [
     ("all", lambda r: True),
     ("d < 2 cm", lambda r: r["d"] < 0.02 - 1e-9),
@@ -108,11 +116,11 @@ for name, sel in [
     ("sail wake", lambda r: r["wake"]),
     ("within 8 cm, outside the sail wake", lambda r: r["d"] < 0.08 + 1e-9 and not r["wake"]),
 ]:
-    (a, n), (b, _) = rms(sel, "du"), rms(sel, "uniform")
-    md.append(f"| {name} | {n} | {a:.4f} | {b:.4f} |")
+    (a, n), (b, _), (c, _) = rms(sel, "du"), rms(sel, "uniform"), rms(sel, "coarser")
+    md.append(f"| {name} | {n} | {a:.4f} | {b:.4f} | {c:.4f} |")
 
 md.append("\n## Centreplane lines above the hull top, aft of the sail (x/L 0.35-0.85): mean u/U\n\n| height | built-in | OpenFOAM | built-in - OpenFOAM (mean) | RMS |\n|---|---|---|---|---|")
-for d in [0.01, 0.02, 0.05, 0.08]:
+for d in [0.01, 0.02, 0.05, 0.10]:
     sel = [r for r in rows if r["y"] == 0.0 and abs(r["d"] - d) < 1e-9 and 0.35 <= r["xl"] <= 0.85 + 1e-9]
     if sel:
         ub = sum(-r["ub"][0] for r in sel) / len(sel) / U

@@ -53,6 +53,9 @@ struct AppendageWalls {
     profiles: Vec<Option<TurbulentProfile>>,
     /// The thickest of them, m.
     max_thickness: f64,
+    /// Boxes about the sail and about the four fins, widened by the thickest layer: a point
+    /// outside both needs no surface query.
+    boxes: [(Vec3, Vec3); 2],
 }
 
 /// The near-wall layers of one state of the model.
@@ -89,7 +92,18 @@ impl WallLayers {
                 .map(|k| flat_plate(speed, nu, (k as f64).max(0.5) * APPENDAGE_RUN / APPENDAGE_STATIONS as f64))
                 .collect();
             let max_thickness = profiles.iter().flatten().map(|p| p.thickness).fold(0.0, f64::max);
-            AppendageWalls { surface, profiles, max_thickness }
+            let m = max_thickness + 0.01;
+            // The sail (its cap ends below 0.5 m) and the fins (tips on the R_max cylinder,
+            // chords under 0.3 m ahead of their trailing edge).
+            let sail_box = (
+                Vec3::new(-sail::TRAILING_EDGE - m, -sail::Z_MAX - m, hull::R_MAX - 0.05),
+                Vec3::new(-sail::LEADING_EDGE + m, sail::Z_MAX + m, 0.5 + m),
+            );
+            let fin_box = (
+                Vec3::new(-fin::TRAILING_EDGE - m, -hull::R_MAX - m, -hull::R_MAX - m),
+                Vec3::new(-fin::TRAILING_EDGE + 0.3 + m, hull::R_MAX + m, hull::R_MAX + m),
+            );
+            AppendageWalls { surface, profiles, max_thickness, boxes: [sail_box, fin_box] }
         });
         Self { hull, appendages }
     }
@@ -178,6 +192,10 @@ impl HullWall {
 impl AppendageWalls {
     #[inline]
     fn ratio(&self, p: &Vec3) -> f64 {
+        let inside = |(a, b): &(Vec3, Vec3)| (0..3).all(|k| p[k] >= a[k] && p[k] <= b[k]);
+        if !self.boxes.iter().any(inside) {
+            return 1.0;
+        }
         let Some((k, q)) = self.surface.appendage_within(p, self.max_thickness) else {
             return 1.0;
         };

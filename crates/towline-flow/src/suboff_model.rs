@@ -189,7 +189,8 @@ pub struct SuboffFlow {
     surface: std::sync::Arc<SuboffSurface>,
     stream: Vec3,
     stern: AxisymmetricWake,
-    sail_wake: Option<PlaneWake>,
+    /// The sail's wake, and the wake of its junction with the hull.
+    sail_wake: Option<[PlaneWake; 2]>,
     propeller: Option<ActuatorDisk>,
     grid: Option<GridField>,
     forces: Forces,
@@ -408,16 +409,27 @@ impl SuboffFlow {
                     (1.2 * theta, delta, 1.2 * d, d)
                 }
             };
+            // The junction with the hull: the horseshoe vortex rolled up from the hull's layer
+            // ahead of the sail trails its legs along the root, lifting slow fluid off the
+            // hull. Hoerner's (1965, ch. 8) interference drag of a wing–body junction,
+            // ΔD = ½ρU² t² (0.75 t/c − 0.0003 (c/t)²), t the root thickness, is carried by a
+            // second plane wake one thickness high over the root and one thickness wide.
+            let t = 2.0 * sail::Z_MAX;
+            let d_junction = (0.5 * water.density * speed * speed * t * t * (0.75 * t / chord - 0.0003 * (chord / t).powi(2))).max(0.0);
             friction += f_sail;
-            pressure += d_sail - f_sail;
-            sail_wake = Some(PlaneWake {
-                origin: Vec3::new(-sail::TRAILING_EDGE, 0.0, 0.5 * (hull::R_MAX + sail::UNIFORM_TOP)),
+            pressure += d_sail - f_sail + d_junction;
+            let wake = |momentum_thickness: f64, initial_width: f64, span: (f64, f64)| PlaneWake {
+                origin: Vec3::new(-sail::TRAILING_EDGE, 0.0, 0.5 * (span.0 + span.1)),
                 direction: stream,
                 speed,
-                momentum_thickness: theta,
-                initial_width: delta,
-                span: (hull::R_MAX, sail::UNIFORM_TOP),
-            });
+                momentum_thickness,
+                initial_width,
+                span,
+            };
+            sail_wake = Some([
+                wake(theta, delta, (hull::R_MAX, sail::UNIFORM_TOP)),
+                wake(d_junction / (water.density * speed * speed * t), 0.5 * t, (hull::R_MAX, hull::R_MAX + t)),
+            ]);
         }
         let total = friction + pressure;
         // The wake starts where the layer's closure is taken (the aft perpendicular).
@@ -630,8 +642,8 @@ impl SuboffFlow {
     #[inline]
     fn with_sail_wake(&self, p: &Vec3, u: Vec3) -> Vec3 {
         match &self.sail_wake {
-            Some(w) => {
-                let d = w.deficit(p);
+            Some([w, j]) => {
+                let d = w.deficit(p) + j.deficit(p);
                 if d > 0.0 {
                     u - self.stream * d.min(u.dot(&self.stream).max(0.0))
                 } else {

@@ -91,13 +91,22 @@ impl PlaneWake {
         if xi < 0.0 {
             return 0.0;
         }
+        let b = self.width(xi);
+        let (lo, hi) = self.span;
+        // Beyond half a width past the span's edges the window is zero; beyond six widths to
+        // the side the Gaussian is below 1e-15 (sampled everywhere behind the sail, so cheap
+        // exits matter).
+        if p.z <= lo - 0.5 * b || p.z >= hi + 0.5 * b {
+            return 0.0;
+        }
         // Lateral offset across the wake plane (the plane holds the stream and body z).
         let normal = self.direction.cross(&Vec3::z());
         let normal = if normal.norm() > 0.0 { normal.normalize() } else { Vec3::y() };
         let y = d.dot(&normal);
-        let b = self.width(xi);
+        if y.abs() > 6.0 * b {
+            return 0.0;
+        }
         let w0 = (self.speed * self.momentum_thickness / (std::f64::consts::PI.sqrt() * b)).min(self.speed);
-        let (lo, hi) = self.span;
         let taper = |t: f64| {
             let u = t.clamp(0.0, 1.0);
             u * u * (3.0 - 2.0 * u)

@@ -61,16 +61,20 @@ fn openfoam_case_is_generated_solved_imported_and_towed_in() {
 
     let u_inf = 4.0;
     let onset: Arc<dyn BodyField> = Arc::new(Onset { velocity: Vec3::new(u_inf, 0.0, 0.0), angular_velocity: Vec3::zeros() });
-    let field =
-        ImportedField::load(&ImportSource::OpenFoam { case: case.clone(), time: TimeSelection::Latest }, &ImportOptions::default(), onset)
-            .expect("the importer reads the case");
+    // Straight running is solved on the half domain y ≥ 0 (docs/openfoam.md), which the
+    // manifest says and the importer mirrors.
+    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(case.join("towline-case.json")).unwrap()).unwrap();
+    assert_eq!(manifest["half"], serde_json::Value::Bool(true));
+    let options = ImportOptions { mirror_y: true, ..ImportOptions::default() };
+    let field = ImportedField::load(&ImportSource::OpenFoam { case: case.clone(), time: TimeSelection::Latest }, &options, onset)
+        .expect("the importer reads the case");
     let time = field.info().source.time.clone().expect("a time folder");
 
     // 1. The stored cell values at OpenFOAM's own cell centres, to 1e-6 relative.
     let centres = vectors(&case.join(&time).join("C"));
     let values = vectors(&case.join(&time).join("U"));
     assert_eq!(centres.len(), values.len());
-    assert!(centres.len() > 15_000, "{} cells", centres.len());
+    assert!(centres.len() > 9_000, "{} cells (the half of a 20 000-cell case)", centres.len());
     let mut worst: f64 = 0.0;
     for (x, u) in centres.iter().zip(&values).step_by(7) {
         let got = field.sample(x).unwrap_or_else(|| panic!("cell centre {x:?} not found"));
@@ -78,6 +82,11 @@ fn openfoam_case_is_generated_solved_imported_and_towed_in() {
     }
     println!("importer at {} cell centres: worst relative difference {worst:.2e}", centres.len() / 7);
     assert!(worst < 1e-6, "{worst}");
+    // The half's mirror image: the same flow with the lateral velocity reversed.
+    for p in [Vec3::new(-2.0, 0.3, 0.3), Vec3::new(-1.4, 0.05, 0.35)] {
+        let (a, b) = (field.sample(&p).unwrap(), field.sample(&Vec3::new(p.x, -p.y, p.z)).unwrap());
+        assert_eq!(b, Vec3::new(a.x, -a.y, a.z), "{p:?}");
+    }
 
     // 2. OpenFOAM's probes (cellPoint) against the importer's reconstruction: 2% of U∞.
     let probes = towline_foam::read_probes(&case).expect("probes");
