@@ -73,7 +73,8 @@ for i in range(35):
     xl = 0.10 + 0.025 * i
     s = xl * L
     r = hull_radius(s)
-    for y in [0.0, 0.05, -0.05, 0.1, -0.1, 0.2, -0.2]:
+    # LATTICE_HALF=1 keeps y >= 0 only (for towline builds that do not mirror a half-domain case).
+    for y in [0.0, 0.05, 0.1, 0.2] if os.environ.get("LATTICE_HALF") else [0.0, 0.05, -0.05, 0.1, -0.1, 0.2, -0.2]:
         if abs(y) >= r:
             continue
         top = math.sqrt(r * r - y * y)

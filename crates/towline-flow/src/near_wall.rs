@@ -17,6 +17,7 @@
 //! continuous, and 0 at and inside the walls.
 
 use crate::boundary_layer::{TurbulentProfile, VelocityProfile};
+use rayon::prelude::*;
 use std::sync::Arc;
 use towline_core::Vec3;
 use towline_vehicle::geometry::suboff::hull::{self, LENGTH};
@@ -31,6 +32,58 @@ const APPENDAGE_STATIONS: usize = 64;
 /// is 0.368 m, the fins' root chord 0.26 m).
 const APPENDAGE_RUN: f64 = 0.40;
 
+/// Points of a [`Tabulated`] profile across the layer.
+const PROFILE_POINTS: usize = 128;
+
+/// Table points below which [`Tabulated`] evaluates the law itself (the first 0.4% of δ: the
+/// viscous sublayer and buffer layer, where y⁺ changes fastest).
+const INNER_POINTS: usize = 8;
+
+/// A velocity profile u/U_e(n) tabulated at n_j = δ (j/N)², j = 0..N (dense toward the wall,
+/// where the profile is steepest), read by linear interpolation in n: Spalding's law is implicit
+/// in u⁺, and solving it at every sample would cost more than the rest of the sampling. Within
+/// the first [`INNER_POINTS`] intervals the law itself is evaluated. The table is within 1e-3 of
+/// U_e of the law (`tests::tabulated_profiles_follow_the_law`).
+#[derive(Debug, Clone)]
+struct Tabulated {
+    law: VelocityProfile,
+    thickness: f64,
+    values: [f32; PROFILE_POINTS + 1],
+}
+
+impl Tabulated {
+    fn of(law: VelocityProfile) -> Self {
+        let thickness = law.thickness();
+        let mut values = [0.0; PROFILE_POINTS + 1];
+        for (j, v) in values.iter_mut().enumerate() {
+            // The last point just inside δ: the law's own value there (a fitted profile may
+            // reach δ a little short of U_e, and is U_e beyond).
+            let f = (j as f64 / PROFILE_POINTS as f64).min(1.0 - 1e-9);
+            *v = law.ratio(thickness * f * f).clamp(0.0, 1.0) as f32;
+        }
+        Self { law, thickness, values }
+    }
+
+    #[inline]
+    fn ratio(&self, n: f64) -> f64 {
+        if n.is_nan() || n <= 0.0 {
+            return 0.0;
+        }
+        if n >= self.thickness {
+            return 1.0;
+        }
+        let f2 = (PROFILE_POINTS * PROFILE_POINTS) as f64 * (n / self.thickness);
+        let k = (f2.sqrt() as usize).min(PROFILE_POINTS - 1);
+        if k < INNER_POINTS {
+            return self.law.ratio(n).clamp(0.0, 1.0);
+        }
+        // Linear in n between the points n_k ∝ k².
+        let t = (f2 - (k * k) as f64) / (2 * k + 1) as f64;
+        let (a, b) = (self.values[k] as f64, self.values[k + 1] as f64);
+        a + t * (b - a)
+    }
+}
+
 /// The hull's layer: the radius table and the layer's profiles.
 #[derive(Debug, Clone)]
 struct HullWall {
@@ -38,11 +91,13 @@ struct HullWall {
     radius: Vec<(f64, f64)>,
     ds: f64,
     /// The layer's profiles at stations `x0 + k dx`, m aft of the nose.
-    profiles: Arc<[Option<VelocityProfile>]>,
+    profiles: Vec<Option<Tabulated>>,
     x0: f64,
     dx: f64,
-    /// The thickest layer anywhere, m (a cheap first rejection).
-    max_thickness: f64,
+    /// For each station of `radius`, r plus the thickest layer whose station lies within the
+    /// thickest layer's reach of it, m: points beyond it are outside every layer (a cheap first
+    /// rejection; over the middle body the layer is a few centimetres thick, at the stern ten).
+    reach: Vec<f64>,
 }
 
 /// The sail's and fins' layers.
@@ -50,7 +105,7 @@ struct HullWall {
 struct AppendageWalls {
     surface: Arc<SuboffSurface>,
     /// Flat-plate profiles at run `k · APPENDAGE_RUN / APPENDAGE_STATIONS` from the leading edge.
-    profiles: Vec<Option<TurbulentProfile>>,
+    profiles: Vec<Option<Tabulated>>,
     /// The thickest of them, m.
     max_thickness: f64,
     /// Boxes about the sail and about the four fins, widened by the thickest layer: a point
@@ -85,11 +140,26 @@ impl WallLayers {
                 (hull::radius(s), (hull::radius(b) - hull::radius(a)) / (b - a))
             })
             .collect();
-        let max_thickness = profiles.iter().flatten().map(VelocityProfile::thickness).fold(0.0, f64::max);
-        let hull = HullWall { radius, ds, profiles, x0, dx, max_thickness };
+        let thickness: Vec<f64> = profiles.iter().map(|p| p.as_ref().map_or(0.0, VelocityProfile::thickness)).collect();
+        let max_thickness = thickness.iter().copied().fold(0.0, f64::max);
+        let reach = (0..=HULL_STATIONS)
+            .map(|k| {
+                let s = k as f64 * ds;
+                // The foot of a point within δ of the wall is within δ of its station.
+                let (a, b) = (((s - max_thickness - x0) / dx).floor(), ((s + max_thickness - x0) / dx).ceil());
+                let (a, b) = (a.max(0.0) as usize, (b.max(0.0) as usize).min(thickness.len()));
+                let local = thickness.get(a..b).map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
+                hull::radius(s) + local
+            })
+            .collect();
+        let profiles = profiles.par_iter().map(|p| (*p).map(Tabulated::of)).collect();
+        let hull = HullWall { radius, ds, profiles, x0, dx, reach };
         let appendages = surface.map(|surface| {
-            let profiles: Vec<Option<TurbulentProfile>> = (0..=APPENDAGE_STATIONS)
-                .map(|k| flat_plate(speed, nu, (k as f64).max(0.5) * APPENDAGE_RUN / APPENDAGE_STATIONS as f64))
+            let profiles: Vec<Option<Tabulated>> = (0..=APPENDAGE_STATIONS)
+                .map(|k| {
+                    flat_plate(speed, nu, (k as f64).max(0.5) * APPENDAGE_RUN / APPENDAGE_STATIONS as f64)
+                        .map(|p| Tabulated::of(VelocityProfile::Turbulent(p)))
+                })
                 .collect();
             let max_thickness = profiles.iter().flatten().map(|p| p.thickness).fold(0.0, f64::max);
             let m = max_thickness + 0.01;
@@ -150,10 +220,15 @@ impl HullWall {
         let (mut foot, mut n) = (s, 0.0);
         for _ in 0..3 {
             let (r, slope) = self.radius_at(foot);
-            let c = 1.0 / (1.0 + slope * slope).sqrt();
+            let c2 = 1.0 / (1.0 + slope * slope);
             let (ds, dr) = (s - foot, rho - r);
-            n = (dr - ds * slope) * c;
-            foot = (foot + (ds + dr * slope) * c * c).clamp(0.0, LENGTH);
+            n = (dr - ds * slope) * c2.sqrt();
+            let step = (ds + dr * slope) * c2;
+            foot = (foot + step).clamp(0.0, LENGTH);
+            // Over the parallel middle body the first projection is exact.
+            if step.abs() < 1e-7 {
+                break;
+            }
         }
         (n, foot)
     }
@@ -165,16 +240,13 @@ impl HullWall {
             return 1.0;
         }
         let rho2 = p.y * p.y + p.z * p.z;
-        let (r, _) = self.radius_at(s);
-        let reach = r + self.max_thickness;
+        let k = ((s / self.ds).round() as usize).min(HULL_STATIONS);
+        // The nearest station's reach, widened by the table step's change of radius.
+        let reach = self.reach[k] + self.ds;
         if rho2 >= reach * reach {
             return 1.0;
         }
-        let rho = rho2.sqrt();
-        if rho <= r {
-            return 0.0;
-        }
-        let (n, foot) = self.wall_distance(s, rho);
+        let (n, foot) = self.wall_distance(s, rho2.sqrt());
         if n <= 0.0 {
             return 0.0;
         }
@@ -183,8 +255,8 @@ impl HullWall {
             return 1.0;
         }
         match &self.profiles[k as usize] {
-            Some(q) if n < q.thickness() => q.ratio(n).clamp(0.0, 1.0),
-            _ => 1.0,
+            Some(q) => q.ratio(n),
+            None => 1.0,
         }
     }
 }
@@ -212,8 +284,8 @@ impl AppendageWalls {
         };
         let f = ((s - leading_edge) / APPENDAGE_RUN * APPENDAGE_STATIONS as f64).round().clamp(0.0, APPENDAGE_STATIONS as f64);
         match &self.profiles[f as usize] {
-            Some(pr) if q.distance < pr.thickness => pr.ratio(q.distance),
-            _ => 1.0,
+            Some(pr) => pr.ratio(q.distance),
+            None => 1.0,
         }
     }
 }
@@ -248,6 +320,22 @@ mod tests {
                 last = r;
             }
             assert!((last - 1.0).abs() < 1e-9 && p.ratio(0.0) == 0.0);
+        }
+    }
+
+    #[test]
+    fn tabulated_profiles_follow_the_law() {
+        // A thin (flat plate, 3 mm) and a thick (stern-like) turbulent profile.
+        for p in [flat_plate(4.0, 1.05e-6, 0.2).unwrap(), TurbulentProfile::fit(3.5, 1.3e-3, 0.02, 1.5, 1.05e-6).unwrap()] {
+            let tab = Tabulated::of(VelocityProfile::Turbulent(p));
+            let worst = (1..4000)
+                .map(|k| {
+                    let n = p.thickness * (k as f64 / 4000.0).powi(3);
+                    (tab.ratio(n) - p.ratio(n)).abs()
+                })
+                .fold(0.0, f64::max);
+            assert!(worst < 1e-3, "δ = {}: worst {worst}", p.thickness);
+            assert_eq!((tab.ratio(0.0), tab.ratio(p.thickness)), (0.0, 1.0));
         }
     }
 

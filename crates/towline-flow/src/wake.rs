@@ -99,10 +99,11 @@ impl PlaneWake {
         if p.z <= lo - 0.5 * b || p.z >= hi + 0.5 * b {
             return 0.0;
         }
-        // Lateral offset across the wake plane (the plane holds the stream and body z).
-        let normal = self.direction.cross(&Vec3::z());
-        let normal = if normal.norm() > 0.0 { normal.normalize() } else { Vec3::y() };
-        let y = d.dot(&normal);
+        // Lateral offset across the wake plane (the plane holds the stream and body z): along
+        // direction × z = (d_y, −d_x, 0), normalised.
+        let (dx, dy) = (self.direction.x, self.direction.y);
+        let h = (dx * dx + dy * dy).sqrt();
+        let y = if h > 0.0 { (d.x * dy - d.y * dx) / h } else { d.y };
         if y.abs() > 6.0 * b {
             return 0.0;
         }

@@ -1,20 +1,21 @@
 //! SUBOFF AFF-1 (bare hull) against the DTMB tow tank and the AFF wind tunnel:
 //!
 //! - resistance at every speed of Liu & Huang (1998) Table 14 (`refdata/`), from the ring-source
-//!   potential flow, the Thwaites/Head/Ludwieg–Tillmann boundary layer tripped at x = 0.2159 m
-//!   and the Squire–Young relation at the aft perpendicular; fresh water at 15 °C (ITTC), the
-//!   basin's temperature not being recorded in the transcription;
+//!   potential flow, the Thwaites/Head/Ludwieg–Tillmann boundary layer tripped at x = 0.2159 m,
+//!   the friction up to the aft perpendicular and the form drag k × friction with the form
+//!   factor of the project's own RANS (`AFF1_FORM_FACTOR`; no tank value enters it); fresh water
+//!   at 15 °C (ITTC), the basin's temperature not being recorded in the transcription;
 //! - the boundary layer at x/L = 0.904 and the surface records of Table 13 (wind tunnel,
 //!   Re_L = 1.2e7), normalised like the experiment by U_ref, p_ref at x/L = 0.875, r/R = 2.7.
 //!
-//! Issue 4 asks for the resistance within 10 % at every speed. The model does not reach that at
-//! 6.09, 7.16 and 8.23 m/s (up to 11.5 % low); the test prints every row, flags the misses, and
-//! holds the model to 12.5 % so that a regression shows. Why it is low, in order of size: the
-//! measured total-to-ITTC-friction ratio rises from 1.08 at 3.05 m/s to about 1.15 above 5 m/s,
-//! a Reynolds-number dependence of the form factor that no smooth-hull theory reproduces (trip-wire
-//! parasitic drag, which scales with U², and the strut set-up are not modelled); Head's method with
-//! Ludwieg–Tillmann friction runs 1–5 % below Schultz-Grunow on a flat plate
-//! (`boundary_layer_integral.rs`); and the thin-layer treatment of the thick stern layer.
+//! Issues 4 and 13 ask for the resistance within 10 % at every speed; asserted. The thin-layer
+//! Squire–Young total at the aft perpendicular (printed, column SY@AP) was 3.5–11.5 % low: its
+//! form drag is less than half the RANS's (no viscous–inviscid interaction over the thick
+//! stern layer). What remains: the measured total-to-ITTC-friction ratio rises from 1.08 at
+//! 3.05 m/s to about 1.15 above 5 m/s, which a smooth hull's form factor does not follow
+//! (trip-wire parasitic drag, which scales with U², and the strut set-up are not modelled), and
+//! Head's method with Ludwieg–Tillmann friction runs 1–5 % below Schultz-Grunow on a flat plate
+//! (`boundary_layer_integral.rs`).
 
 use towline_flow::boundary_layer::{
     resistance, squire_young_drag, Aff1, BoundaryLayer, BoundaryLayerConfig, ClosureRule, Transition, Water,
@@ -62,12 +63,23 @@ fn aff1_resistance_against_the_tow_tank() {
     assert_eq!(data.len(), 6, "six AFF-1 speeds in Table 14");
     let water = Water::FRESH_15C;
     println!(
-        "AFF-1 resistance, fresh water 15 °C (ρ = {} kg/m³, ν = {:.4e} m²/s); Squire–Young at the aft perpendicular",
+        "AFF-1 resistance, fresh water 15 °C (ρ = {} kg/m³, ν = {:.4e} m²/s); friction to the aft perpendicular, form factor from RANS",
         water.density, water.kinematic_viscosity
     );
     println!(
-        "{:>8} {:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9} {:>12} {:>10} {:>10}",
-        "U m/s", "Re_L", "meas N", "model N", "error %", "friction", "pressure", "C_T model", "C_T meas", "20°C err %", "SY@sep %"
+        "{:>8} {:>10} {:>10} {:>8} {:>10} {:>10} {:>9} {:>9} {:>12} {:>10} {:>10} {:>10}",
+        "U m/s",
+        "Re_L",
+        "meas N",
+        "model N",
+        "error %",
+        "friction",
+        "pressure",
+        "C_T model",
+        "C_T meas",
+        "20°C err %",
+        "SY@AP %",
+        "SY@sep %"
     );
     let mut misses = Vec::new();
     let mut worst: f64 = 0.0;
@@ -79,7 +91,7 @@ fn aff1_resistance_against_the_tow_tank() {
         let at_sep = resistance(&model.edge, &bl, ClosureRule::LastStation).unwrap();
         let ct_meas = measured / (0.5 * water.density * u * u * r.wetted_area);
         println!(
-            "{u:>8.4} {:>10.3e} {measured:>10.1} {:>8.1} {err:>+10.1} {:>10.1} {:>9.1} {:>9.3e} {:>12.3e} {:>+10.1} {:>+10.1}",
+            "{u:>8.4} {:>10.3e} {measured:>10.1} {:>8.1} {err:>+10.1} {:>10.1} {:>9.1} {:>9.3e} {:>12.3e} {:>+10.1} {:>+10.1} {:>+10.1}",
             u * hull::LENGTH / water.kinematic_viscosity,
             r.total,
             r.friction,
@@ -87,6 +99,7 @@ fn aff1_resistance_against_the_tow_tank() {
             r.ct,
             ct_meas,
             100.0 * (r20.total / measured - 1.0),
+            100.0 * (r.squire_young / measured - 1.0),
             100.0 * (at_sep.total / measured - 1.0),
         );
         if err.abs() > 10.0 {
@@ -121,7 +134,10 @@ fn aff1_resistance_against_the_tow_tank() {
     } else {
         println!("issue 4 requirement (±10 % at every speed): NOT met at {misses:?} m/s; worst {worst:.1} %");
     }
-    assert!(worst < 12.5, "worst error {worst:.1} %");
+    // Within 10% at every speed (issue 13), with the form drag from the project's RANS
+    // (AFF1_FORM_FACTOR; no tank value enters it). The thin-layer Squire–Young total alone
+    // (column SY@AP) was 3.5–11.5% low.
+    assert!(worst < 10.0, "worst error {worst:.1} % at {misses:?} m/s");
     // C_T falls with Reynolds number, as measured.
     assert!(ct_model.windows(2).all(|w| w[1] < w[0]));
 }

@@ -27,6 +27,16 @@ pub const TRIP_WIRE_X: f64 = 0.2159;
 /// The resistance test prints the value at separation as well.
 pub const AFF1_CLOSURE: ClosureRule = ClosureRule::AtAxial(hull::AFT_PERPENDICULAR);
 
+/// The SUBOFF bare hull's form factor k = R_pressure/R_friction, taken from the project's own
+/// RANS (OpenFOAM v1912, k-ω SST with wall functions, the half domain of a 1 M-cell mesh, fresh
+/// water at 15 °C; `scripts/openfoam_convergence.sh`, docs/validation.md "Resistance"): the mean
+/// of its pressure-to-friction ratios at 3.05 and 5.14 m/s, 12.3/75.6 N and 33.7/198.4 N. The
+/// thin-layer Squire–Young relation at the aft perpendicular gives k ≈ 0.07: without
+/// viscous–inviscid interaction the potential flow's pressure recovery over the stern is too
+/// strong, and the form drag of the thick stern layer is underestimated by more than half. No
+/// tow-tank value enters k; the tank is the check (`tests/boundary_layer_resistance.rs`).
+pub const AFF1_FORM_FACTOR: f64 = 0.166;
+
 /// Default panel count for the AFF-1 meridian: U_e/U∞ differs from the 480-panel solution by
 /// less than 2e-4 along the hull and 1e-3 at the cap junction, and the resistance by 1e-4
 /// (`tests/boundary_layer_potential.rs`).
@@ -64,10 +74,12 @@ impl Aff1 {
         BoundaryLayer::solve(&self.edge, &self.config(speed, water))
     }
 
-    /// Resistance at speed `speed` (m/s) in `water`, with its boundary layer; Squire–Young at
-    /// the aft perpendicular ([`AFF1_CLOSURE`]).
+    /// Resistance at speed `speed` (m/s) in `water`, with its boundary layer: the friction of the
+    /// layer up to the aft perpendicular ([`AFF1_CLOSURE`]) and the form drag k × friction with
+    /// the RANS form factor [`AFF1_FORM_FACTOR`] (the Squire–Young total is kept in
+    /// [`Resistance::squire_young`]).
     pub fn resistance(&self, speed: f64, water: Water) -> Result<(Resistance, BoundaryLayerSolution), BoundaryLayerError> {
         let bl = self.boundary_layer(speed, water)?;
-        Ok((resistance(&self.edge, &bl, AFF1_CLOSURE)?, bl))
+        Ok((resistance(&self.edge, &bl, AFF1_CLOSURE)?.with_form_factor(AFF1_FORM_FACTOR), bl))
     }
 }
