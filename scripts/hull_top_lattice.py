@@ -20,6 +20,8 @@ difference from CASE: how far the RANS reference itself moves with its resolutio
 """
 import csv, math, os, subprocess, sys
 
+from suboff_hull import hull_radius
+
 OUT = sys.argv[1] if len(sys.argv) > 1 else "out/foam-validation"
 CASE = sys.argv[2] if len(sys.argv) > 2 else os.path.join(OUT, "aff8-4-no-propeller")
 COARSER = sys.argv[3] if len(sys.argv) > 3 else None
@@ -27,30 +29,6 @@ T = os.environ.get("TOWLINE", "target/release/towline")
 U, L, RMAX = 4.0, 4.356, 0.254
 SAIL_LE, SAIL_TE, SAIL_TOP = 3.032986 * 0.3048, 4.241319 * 0.3048, 1.507813 * 0.3048
 env = dict(os.environ, WM_PROJECT_DIR=os.environ.get("WM_PROJECT_DIR", "/usr/share/openfoam"))
-
-
-def hull_radius(s):
-    """Groves hull radius at s m aft of the nose."""
-    ft = 0.3048
-    x = s / ft
-    rm = 5.0 / 6.0
-    if x <= 0 or x >= 14.291667:
-        return 0.0
-    if x <= 3.333333:
-        a = 0.3 * x - 1
-        v = 1.126395101 * x * a ** 4 + 0.442874707 * x * x * a ** 3 + 1 - a ** 4 * (1.2 * x + 1)
-        return rm * max(v, 0) ** (1 / 2.1) * ft
-    if x <= 10.645833:
-        return rm * ft
-    if x <= 13.979167:
-        xi = (13.979167 - x) / 3.333333
-        rh = 0.1175
-        k0, k1 = 10.0, 44.6244
-        v = rh * rh + rh * k0 * xi * xi + (20 - 20 * rh * rh - 4 * rh * k0 - 0.333333 * k1) * xi ** 3 \
-            + (-45 + 45 * rh * rh + 6 * rh * k0 + k1) * xi ** 4 + (36 - 36 * rh * rh - 4 * rh * k0 - k1) * xi ** 5 \
-            + (-10 + 10 * rh * rh + rh * k0 + 0.333333 * k1) * xi ** 6
-        return rm * math.sqrt(max(v, 0)) * ft
-    return 0.0
 
 
 def scenario(path, flow):
