@@ -5,10 +5,9 @@
 //!
 //! - **Hull**: the axisymmetric layer's profiles (Spalding's law of the wall with Coles' wake,
 //!   fitted to each station's U_e, C_f, θ and H: [`crate::boundary_layer`]) on uniformly spaced
-//!   stations. The wall distance and the station under the point come from a table of the hull
-//!   radius and slope (the normal through the point, to first order in the distance: the
-//!   layer's thickness is small against the meridian's radius of curvature wherever the
-//!   profile is steep).
+//!   stations, tabulated across the layer. The wall distance and the station under the point
+//!   come from a table of the hull radius and slope, by projections onto the local tangent
+//!   (within 2% of the exact distance wherever a layer is: `tests`).
 //! - **Sail and fins**: a turbulent flat-plate layer from each leading edge (the 1/7-power
 //!   correlations θ = 0.036 x Re_x^−1/5, C_f = 0.0576 Re_x^−1/5, H = 1.29, fitted with the same
 //!   Spalding–Coles profile), at the wall distance to the appendage's surface.
@@ -190,12 +189,6 @@ impl WallLayers {
             Some(a) => h * a.ratio(p),
             None => h,
         }
-    }
-
-    /// Whether `p` lies inside the hull (by the radius table; the appendages are not tested).
-    pub fn inside_hull(&self, p: &Vec3) -> bool {
-        let s = -p.x;
-        s > 0.0 && s < LENGTH && (p.y * p.y + p.z * p.z).sqrt() < self.hull.radius_at(s).0
     }
 }
 
