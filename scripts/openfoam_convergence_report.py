@@ -14,7 +14,7 @@ data/refdata). Standard library only.
 import csv, json, math, os, sys
 
 OUT = sys.argv[1] if len(sys.argv) > 1 else "out/foam-validation"
-AFF8 = ["aff8-4-no-propeller-120k", "aff8-4-no-propeller-250k", "aff8-4-no-propeller"]
+AFF8 = ["aff8-4-no-propeller-120k", "aff8-4-no-propeller-250k", "aff8-4-no-propeller", "aff8-4-no-propeller-1m"]
 WHOLE = "aff8-4-no-propeller-120k-whole"
 AFF1 = {"aff1-3.05-1m": 3.0455, "aff1-5.14-1m": 5.1444}
 
@@ -78,12 +78,14 @@ for n, c in cases.items():
         md.append(f"| {n} | {c['cells']} | {'half (symmetry plane)' if c['half'] else 'whole'} | {c['iterations']} | {c['R']:.1f} | {c['friction']:.1f} | {c['pressure']:.1f} | {c['Fy']:+.3g} | {abs(c['Fy']) / c['R']:.2e} |")
     else:
         md.append(f"| {n} | not run | | | | | | | |")
-grid = [cases[n] for n in AFF8]
-if all(grid):
+md.append("\n## AFF-8 resistance, Richardson extrapolation (each triplet of successive grids, finest first)\n")
+for names in [AFF8[0:3], AFF8[1:4]]:
+    grid = [cases[n] for n in names]
+    if not all(grid):
+        continue
     f = [c["R"] for c in reversed(grid)]
     n = [c["whole_cells"] for c in reversed(grid)]
     rr = richardson(f, n)
-    md.append("\n## AFF-8 resistance, Richardson extrapolation (finest grid first)\n")
     if rr:
         md.append(f"Grids of {n[0]}, {n[1]}, {n[2]} cells (whole-domain equivalent); R = {f[0]:.2f}, {f[1]:.2f}, {f[2]:.2f} N; refinement ratios r21 = {rr['r21']:.3f}, r32 = {rr['r32']:.3f}; "
                   f"observed order p = {rr['p']:.2f}{' (oscillatory convergence)' if rr['oscillatory'] else ''}; extrapolated R = {rr['ext']:.1f} N; "
