@@ -83,9 +83,9 @@ impl Tabulated {
     }
 }
 
-/// The hull's layer: the radius table and the layer's profiles.
+/// The hull's layer: the radius table and the layer's tabulated profiles.
 #[derive(Debug, Clone)]
-struct HullWall {
+pub struct HullWall {
     /// Hull radius r(s) and slope dr/ds at s = k·ds, k = 0..HULL_STATIONS.
     radius: Vec<(f64, f64)>,
     ds: f64,
@@ -115,44 +115,15 @@ struct AppendageWalls {
 /// The near-wall layers of one state of the model.
 #[derive(Debug, Clone)]
 pub struct WallLayers {
-    hull: HullWall,
+    hull: Arc<HullWall>,
     appendages: Option<AppendageWalls>,
 }
 
 impl WallLayers {
-    /// The layers for the hull's `profiles` (at stations `x0 + k dx`, m aft of the nose), and,
-    /// with `surface` holding appendages, the sail's and fins' flat-plate layers at `speed`
-    /// (m/s) in water of kinematic viscosity `nu` (m²/s).
-    pub fn new(
-        profiles: Arc<[Option<VelocityProfile>]>,
-        x0: f64,
-        dx: f64,
-        surface: Option<Arc<SuboffSurface>>,
-        speed: f64,
-        nu: f64,
-    ) -> Self {
-        let ds = LENGTH / HULL_STATIONS as f64;
-        let radius = (0..=HULL_STATIONS)
-            .map(|k| {
-                let s = k as f64 * ds;
-                let (a, b) = ((s - 0.5 * ds).max(0.0), (s + 0.5 * ds).min(LENGTH));
-                (hull::radius(s), (hull::radius(b) - hull::radius(a)) / (b - a))
-            })
-            .collect();
-        let thickness: Vec<f64> = profiles.iter().map(|p| p.as_ref().map_or(0.0, VelocityProfile::thickness)).collect();
-        let max_thickness = thickness.iter().copied().fold(0.0, f64::max);
-        let reach = (0..=HULL_STATIONS)
-            .map(|k| {
-                let s = k as f64 * ds;
-                // The foot of a point within δ of the wall is within δ of its station.
-                let (a, b) = (((s - max_thickness - x0) / dx).floor(), ((s + max_thickness - x0) / dx).ceil());
-                let (a, b) = (a.max(0.0) as usize, (b.max(0.0) as usize).min(thickness.len()));
-                let local = thickness.get(a..b).map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
-                hull::radius(s) + local
-            })
-            .collect();
-        let profiles = profiles.par_iter().map(|p| (*p).map(Tabulated::of)).collect();
-        let hull = HullWall { radius, ds, profiles, x0, dx, reach };
+    /// The layers of the hull (`hull`, shared by the states at one speed) and, with `surface`
+    /// holding appendages, the sail's and fins' flat-plate layers at `speed` (m/s) in water of
+    /// kinematic viscosity `nu` (m²/s).
+    pub fn new(hull: Arc<HullWall>, surface: Option<Arc<SuboffSurface>>, speed: f64, nu: f64) -> Self {
         let appendages = surface.map(|surface| {
             let profiles: Vec<Option<Tabulated>> = (0..=APPENDAGE_STATIONS)
                 .map(|k| {
@@ -177,6 +148,11 @@ impl WallLayers {
         Self { hull, appendages }
     }
 
+    /// The hull layer's thickness δ at the station `x` m aft of the nose, where it covers it.
+    pub fn hull_thickness_at(&self, x: f64) -> Option<f64> {
+        self.hull.thickness_at(x)
+    }
+
     /// u/U_e at body point `p`: 0 at and inside the vehicle's walls, the layer's profile at the
     /// wall distance inside a layer, 1 outside every layer.
     #[inline]
@@ -193,6 +169,44 @@ impl WallLayers {
 }
 
 impl HullWall {
+    /// The hull's layer from its `profiles` at stations `x0 + k dx` (m aft of the nose): the
+    /// radius table, the local reach and the tabulated profiles. It depends on the speed only,
+    /// so it is built once per speed, beside the layer itself.
+    pub fn new(profiles: &[Option<VelocityProfile>], x0: f64, dx: f64) -> Self {
+        let ds = LENGTH / HULL_STATIONS as f64;
+        let radius = (0..=HULL_STATIONS)
+            .map(|k| {
+                let s = k as f64 * ds;
+                let (a, b) = ((s - 0.5 * ds).max(0.0), (s + 0.5 * ds).min(LENGTH));
+                (hull::radius(s), (hull::radius(b) - hull::radius(a)) / (b - a))
+            })
+            .collect();
+        let thickness: Vec<f64> = profiles.iter().map(|p| p.as_ref().map_or(0.0, VelocityProfile::thickness)).collect();
+        let max_thickness = thickness.iter().copied().fold(0.0, f64::max);
+        let reach = (0..=HULL_STATIONS)
+            .map(|k| {
+                let s = k as f64 * ds;
+                // The foot of a point within δ of the wall is within δ of its station.
+                let (a, b) = (((s - max_thickness - x0) / dx).floor(), ((s + max_thickness - x0) / dx).ceil());
+                let (a, b) = (a.max(0.0) as usize, (b.max(0.0) as usize).min(thickness.len()));
+                let local = thickness.get(a..b).map_or(0.0, |w| w.iter().copied().fold(0.0, f64::max));
+                hull::radius(s) + local
+            })
+            .collect();
+        let profiles = profiles.par_iter().map(|p| (*p).map(Tabulated::of)).collect();
+        HullWall { radius, ds, profiles, x0, dx, reach }
+    }
+
+    /// The layer's thickness δ at the station `x` m aft of the nose (the nearest tabulated
+    /// station), where the layer covers it.
+    pub fn thickness_at(&self, x: f64) -> Option<f64> {
+        let k = ((x - self.x0) / self.dx).round();
+        if !(k >= 0.0 && (k as usize) < self.profiles.len()) {
+            return None;
+        }
+        self.profiles[k as usize].as_ref().map(|p| p.thickness)
+    }
+
     /// (r, dr/ds) at station s (0 ≤ s ≤ L), linear in the table.
     #[inline]
     fn radius_at(&self, s: f64) -> (f64, f64) {
@@ -336,8 +350,7 @@ mod tests {
     fn hull_distance_from_the_table_matches_the_exact_surface() {
         use towline_core::surface::Surface;
         use towline_vehicle::geometry::hull_surface::HullSurface;
-        let layer = WallLayers::new(Arc::from(Vec::<Option<VelocityProfile>>::new()), 0.0, 1.0, None, 4.0, 1e-6);
-        let h = &layer.hull;
+        let h = HullWall::new(&[], 0.0, 1.0);
         // Points on the exact normal at distance n from wall points (s, r(s)): along the hull
         // up to 8 cm off (the stern layer is 10 cm thick), on the nose (s < 0.1 m, where the
         // layer is under 2 mm thick and the meridian's radius of curvature is centimetres) up

@@ -20,7 +20,7 @@ use crate::boundary_layer::{Aff1, BoundaryLayerSolution, Resistance, VelocityPro
 use crate::crossflow_vortices::{CrossflowVortexOptions, CrossflowVortices};
 use crate::grid::{Axis, GridField, Parity};
 use crate::lifting_line::{cylinder_onset, ImageBody, LiftingLines, Planform};
-use crate::near_wall::WallLayers;
+use crate::near_wall::{HullWall, WallLayers};
 use crate::panel::{PanelBody, PanelSolution};
 use crate::propeller::{ActuatorDisk, Thrust, PROPELLER_STATION};
 use crate::sail_layer::sail_layer;
@@ -177,12 +177,6 @@ impl FieldBuildTimings {
 pub struct SuboffFlow {
     potential: PanelSolution,
     layer: BoundaryLayerSolution,
-    /// The layer's velocity profiles at uniformly spaced stations x (aft of the nose), from
-    /// `profile_x0` in steps of `profile_dx`: fitting a profile costs microseconds, so the grid
-    /// precompute looks them up.
-    profiles: Arc<[Option<VelocityProfile>]>,
-    profile_x0: f64,
-    profile_dx: f64,
     /// The hull's, sail's and fins' layers applied where the velocity is asked for
     /// ([`crate::near_wall`]); the grid holds the outer flow.
     walls: WallLayers,
@@ -290,15 +284,13 @@ fn aff1() -> Result<Arc<Aff1>, SuboffFlowError> {
     once_per_process(&AFF1, || Ok(Aff1::new(200)?)).map(|(a, _)| a)
 }
 
-/// The hull's boundary layer at one speed: its resistance, the solution and the velocity profiles
-/// at 801 uniformly spaced stations from `profile_x0` in steps of `profile_dx` (m).
+/// The hull's boundary layer at one speed: its resistance, the solution and its near-wall table
+/// (the velocity profiles at 801 uniformly spaced stations, [`HullWall`]).
 #[derive(Debug, Clone)]
 struct HullLayer {
     resistance: Resistance,
     layer: BoundaryLayerSolution,
-    profiles: Arc<[Option<VelocityProfile>]>,
-    profile_x0: f64,
-    profile_dx: f64,
+    wall: Arc<HullWall>,
 }
 
 /// The hull's layer at `speed` in `water`, solved once per process for each (speed, water): the
@@ -323,8 +315,8 @@ fn hull_layer(speed: f64, water: Water) -> Result<Arc<HullLayer>, SuboffFlowErro
         .into_par_iter()
         .map(|k| arc_length(&x_to_s, profile_x0 + profile_dx * k as f64).and_then(|s| layer.profile_at(s).ok()))
         .collect();
-    let profiles: Arc<[Option<VelocityProfile>]> = profiles.into();
-    let built = Arc::new(HullLayer { resistance, layer, profiles, profile_x0, profile_dx });
+    let wall = Arc::new(HullWall::new(&profiles, profile_x0, profile_dx));
+    let built = Arc::new(HullLayer { resistance, layer, wall });
     let mut layers = LAYERS.lock().unwrap_or_else(|e| e.into_inner());
     // A few speeds per process at most; a long-running host (the Python package) keeps the last 32.
     if layers.len() >= 32 {
@@ -374,7 +366,7 @@ impl SuboffFlow {
         );
         let (body, body_time) = body?;
         let (hull, layer_time) = layer_part?;
-        let HullLayer { resistance: res, layer, profiles, profile_x0, profile_dx } = HullLayer::clone(&hull);
+        let HullLayer { resistance: res, layer, wall } = HullLayer::clone(&hull);
         timings.panel_body = body_time;
         timings.boundary_layer = layer_time;
         let potential = body.solution(velocity, angular_velocity);
@@ -442,20 +434,10 @@ impl SuboffFlow {
             initial_width: 0.5 * (r_end + delta_end),
         };
         let surface = SuboffSurface::shared(options.appended);
-        let walls = WallLayers::new(
-            Arc::clone(&profiles),
-            profile_x0,
-            profile_dx,
-            options.appended.then(|| Arc::clone(&surface)),
-            speed,
-            water.kinematic_viscosity,
-        );
+        let walls = WallLayers::new(wall, options.appended.then(|| Arc::clone(&surface)), speed, water.kinematic_viscosity);
         let mut model = Self {
             potential,
             layer,
-            profiles,
-            profile_x0,
-            profile_dx,
             walls,
             surface,
             stream,
@@ -599,23 +581,11 @@ impl SuboffFlow {
         u
     }
 
-    /// The cached profile nearest station `x` (m aft of the nose), if the layer covers it.
-    fn profile_near(&self, x: f64) -> Option<&VelocityProfile> {
-        if self.profile_dx.is_nan() || self.profile_dx <= 0.0 {
-            return None;
-        }
-        let k = ((x - self.profile_x0) / self.profile_dx).round();
-        if k < 0.0 || k as usize >= self.profiles.len() {
-            return None;
-        }
-        self.profiles[k as usize].as_ref()
-    }
-
     /// The hull boundary layer's thickness δ at the station under body-frame point `p`, m, where
     /// the layer covers it (nose to tail).
     pub fn boundary_layer_thickness(&self, p: &Vec3) -> Option<f64> {
         let h = HullSurface.query(p);
-        self.profile_near(-h.closest.x).map(|q| q.thickness())
+        self.walls.hull_thickness_at(-h.closest.x)
     }
 
     /// Whether `p` lies inside the vehicle (cheap for the hull: ρ < r(s)).
@@ -642,15 +612,18 @@ impl SuboffFlow {
     #[inline]
     fn with_sail_wake(&self, p: &Vec3, u: Vec3) -> Vec3 {
         match &self.sail_wake {
-            Some([w, j]) => {
-                let d = w.deficit(p) + j.deficit(p);
-                if d > 0.0 {
-                    u - self.stream * d.min(u.dot(&self.stream).max(0.0))
-                } else {
-                    u
-                }
-            }
+            Some([w, j]) => self.minus_deficit(u, w.deficit(p) + j.deficit(p)),
             None => u,
+        }
+    }
+
+    /// `u` slowed along the stream by a wake's deficit `d` (m/s), never beyond rest.
+    #[inline]
+    fn minus_deficit(&self, u: Vec3, d: f64) -> Vec3 {
+        if d > 0.0 {
+            u - self.stream * d.min(u.dot(&self.stream).max(0.0))
+        } else {
+            u
         }
     }
 
@@ -664,8 +637,7 @@ impl SuboffFlow {
     /// velocity at `p` (the walls' layers, [`crate::near_wall`], and the sail's narrow wake are
     /// applied where the field is sampled).
     fn corrected_with(&self, p: &Vec3, mut u: Vec3) -> Vec3 {
-        let deficit = self.stern.deficit(p);
-        u -= self.stream * deficit.min(u.dot(&self.stream).max(0.0));
+        u = self.minus_deficit(u, self.stern.deficit(p));
         if let Some(d) = &self.propeller {
             u += d.induced(p);
         }
