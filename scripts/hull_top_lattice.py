@@ -8,7 +8,8 @@ heights d = 1, 2, 3, 5, 8, 10, 12, 20, 30, 45 cm above the hull surface on the v
 (x, y). Points inside the vehicle in either field are left out. Reported: RMS |du|/U of the
 built-in field and of a uniform stream against OpenFOAM, overall and by distance from the
 wall (< 2 cm, 2-8 cm, >= 8 cm), within 8 cm of the hull, and in the sail's wake (from its
-trailing edge 1 m aft, |y| <= 0.05 m, within its span); the mean u/U on the centreplane lines 1,
+trailing edge 1 m aft, |y| <= 0.05 m, within its span; and the same without the station 1.4 cm
+behind the trailing edge, in the separated near wake); the mean u/U on the centreplane lines 1,
 2, 5 and 10 cm above the hull top aft of the sail; and the profile 0.1 m behind the sail.
 Writes OUT/lattice.md. Standard library only.
 
@@ -75,7 +76,8 @@ for i, (m, b, f) in enumerate(zip(meta, builtin, foam)):
     xl, s, y, d, z = m
     wake = SAIL_TE < s < SAIL_TE + 1.0 and abs(y) <= 0.05 and z <= SAIL_TOP
     dc = math.sqrt(sum((p - q) ** 2 for p, q in zip(uc, uf))) / U if uc else float("nan")
-    rows.append({"xl": xl, "s": s, "y": y, "d": d, "z": z, "du": du, "uniform": dun, "coarser": dc, "wake": wake, "ub": ub, "uf": uf})
+    far_wake = wake and s > SAIL_TE + 0.1
+    rows.append({"xl": xl, "s": s, "y": y, "d": d, "z": z, "du": du, "uniform": dun, "coarser": dc, "wake": wake, "far_wake": far_wake, "ub": ub, "uf": uf})
 
 
 def rms(sel, key):
@@ -93,6 +95,7 @@ for name, sel in [
     ("d >= 8 cm", lambda r: r["d"] >= 0.08 - 1e-9),
     ("within 8 cm of the hull", lambda r: r["d"] < 0.08 + 1e-9),
     ("sail wake", lambda r: r["wake"]),
+    ("sail wake from 0.1 m aft of its trailing edge", lambda r: r["far_wake"]),
     ("within 8 cm, outside the sail wake", lambda r: r["d"] < 0.08 + 1e-9 and not r["wake"]),
 ]:
     (a, n), (b, _), (c, _) = rms(sel, "du"), rms(sel, "uniform"), rms(sel, "coarser")

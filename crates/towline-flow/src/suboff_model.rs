@@ -371,6 +371,53 @@ impl SuboffFlow {
         timings.boundary_layer = layer_time;
         let potential = body.solution(velocity, angular_velocity);
         let motion = [velocity.x, velocity.y, velocity.z, angular_velocity.x, angular_velocity.y, angular_velocity.z];
+        // The unit-motion grids (the first time in a process, parallel inside) need only the
+        // panel body: they are filled beside the state's own set-up (the sail's layer march,
+        // the lifting lines, the propeller's inflow), which is mostly sequential.
+        let gridded = options.grid_spacing > 0.0 && options.grid_spacing.is_finite();
+        let shared_surface = SuboffSurface::shared(options.appended);
+        let (model, units) = rayon::join(
+            || Self::state(velocity, angular_velocity, options, potential, res, layer, wall, timings),
+            || {
+                let t = Instant::now();
+                let units = if gridded {
+                    Some(unit_potentials(&body, options.appended, options.grid_spacing, &motion, &shared_surface))
+                } else {
+                    None
+                };
+                (units, t.elapsed().as_secs_f64())
+            },
+        );
+        let mut model = model?;
+        let t0 = Instant::now();
+        if let (Some(units), units_time) = units {
+            let units = units?;
+            model.timings.unit_potentials = units_time;
+            let (field, [vortex, potential, corrections]) = model.precompute(options.grid_spacing, &units);
+            model.grid = Some(field);
+            (model.timings.vortex_grid, model.timings.potential_cpu, model.timings.corrections_cpu) = (vortex, potential, corrections);
+        }
+        // The grid's time: the unit-motion grids' share beyond the set-up they ran beside, and
+        // the fill.
+        model.timings.grid = (model.timings.unit_potentials - model.timings.vortices_and_propeller).max(0.0) + t0.elapsed().as_secs_f64();
+        Ok(model)
+    }
+
+    /// The state's own parts of the model beside the potential flow: the appendages' and the
+    /// sail wake's drag, the stern wake, the wall layers, the lifting lines and vortices, the
+    /// propeller (everything but the grid).
+    #[allow(clippy::too_many_arguments)]
+    fn state(
+        velocity: Vec3,
+        angular_velocity: Vec3,
+        options: &SuboffFlowOptions,
+        potential: PanelSolution,
+        res: Resistance,
+        layer: BoundaryLayerSolution,
+        wall: Arc<HullWall>,
+        timings: FieldBuildTimings,
+    ) -> Result<Self, SuboffFlowError> {
+        let speed = velocity.norm();
         let t0 = Instant::now();
         let stream = -velocity / speed;
         let water = options.water;
@@ -502,16 +549,6 @@ impl SuboffFlow {
             model.propeller = Some(disk);
         }
         model.timings.vortices_and_propeller = t0.elapsed().as_secs_f64();
-        let t0 = Instant::now();
-        if options.grid_spacing > 0.0 && options.grid_spacing.is_finite() {
-            let t_units = Instant::now();
-            let units = unit_potentials(&body, options.appended, options.grid_spacing, &motion, &model.surface)?;
-            model.timings.unit_potentials = t_units.elapsed().as_secs_f64();
-            let (field, [vortex, potential, corrections]) = model.precompute(options.grid_spacing, &units);
-            model.grid = Some(field);
-            (model.timings.vortex_grid, model.timings.potential_cpu, model.timings.corrections_cpu) = (vortex, potential, corrections);
-        }
-        model.timings.grid = t0.elapsed().as_secs_f64();
         Ok(model)
     }
 
@@ -598,13 +635,47 @@ impl SuboffFlow {
         if self.inside(p) {
             return Vec3::zeros();
         }
-        self.outer(p) * self.walls.ratio(p)
+        self.walled(p, self.corrected(p, self.potential.velocity_fast(*p)))
+    }
+
+    /// The flow at `p` from `u`, the outer flow there without the sail's wake: the sail's wake
+    /// and the wall layers applied. Where the wake lies over the hull's layer the two are one
+    /// body of slow fluid (the sail's layer runs into the hull's at the root), so their deficits
+    /// along the stream combine as a 4-norm, D = (D_layer⁴ + D_wake⁴)^¼: the larger one holds,
+    /// smoothly, where their product would count the slow water twice (docs/flow.md "Near the
+    /// walls").
+    #[inline]
+    fn walled(&self, p: &Vec3, u: Vec3) -> Vec3 {
+        let ratio = self.walls.ratio(p);
+        let layer = u * ratio;
+        let wake = match &self.sail_wake {
+            Some([w, j]) => w.deficit(p) + j.deficit(p),
+            None => 0.0,
+        };
+        if wake <= 0.0 || ratio <= 0.0 {
+            return layer;
+        }
+        let along = u.dot(&self.stream).max(0.0);
+        let (dl, dw) = ((1.0 - ratio) * along, wake.min(along));
+        let d = (dl.powi(4) + dw.powi(4)).sqrt().sqrt().min(along);
+        layer - self.stream * (d - dl)
     }
 
     /// The outer flow at `p` (no wall layers), directly: the potential flow with the vortices,
     /// wakes and propeller.
     pub fn outer(&self, p: &Vec3) -> Vec3 {
         self.with_sail_wake(p, self.corrected(p, self.potential.velocity_fast(*p)))
+    }
+
+    /// The outer flow at `p` without the sail's wake, and the sail wake's deficit there (m/s
+    /// along the stream): the two parts that [`BodyField::relative_velocity`] composes with the
+    /// wall layers.
+    pub fn outer_apart(&self, p: &Vec3) -> (Vec3, f64) {
+        let deficit = match &self.sail_wake {
+            Some([w, j]) => w.deficit(p) + j.deficit(p),
+            None => 0.0,
+        };
+        (self.corrected(p, self.potential.velocity_fast(*p)), deficit)
     }
 
     /// `u` with the sail's wake deficit taken off. The wake is 1–3 cm wide over the first metre,
@@ -839,13 +910,29 @@ fn outer_point(surface: &SuboffSurface, p: &Vec3, margin: f64) -> Option<Vec3> {
     if s > 0.0 && s < LENGTH && hull::radius(s) - (p.y * p.y + p.z * p.z).sqrt() > margin {
         return None;
     }
-    let q = surface.query(p);
-    if !(q.distance < 0.0 && -q.distance <= margin) {
-        return None;
+    // In the corner where an appendage meets the hull the image in one wall can land inside
+    // the other (a node just under the hull beside the sail's root reflects into the sail):
+    // reflect the image again in the wall nearest to it, as the method of images does in a
+    // corner, rather than leave the node at rest (which slowed the 3 cm cells along the root
+    // to half the stream).
+    let mut q = *p;
+    for _ in 0..CORNER_REFLECTIONS {
+        let c = surface.query(&q);
+        if !(c.distance < 0.0 && -c.distance <= margin) {
+            return None;
+        }
+        let image = c.closest - c.distance * c.normal;
+        if !inside_vehicle(surface, &image) {
+            return Some(image);
+        }
+        q = image;
     }
-    let image = q.closest - q.distance * q.normal;
-    (!inside_vehicle(surface, &image)).then_some(image)
+    None
 }
+
+/// How many reflections [`outer_point`] tries before it gives a node up: one in a wall, one more
+/// in the corner of two walls, a third where a reflection grazes a third wall.
+const CORNER_REFLECTIONS: usize = 3;
 
 /// Whether `p` lies inside the vehicle whose surface is `surface` (cheap for the hull: ρ < r(s)).
 fn inside_vehicle(surface: &SuboffSurface, p: &Vec3) -> bool {
@@ -871,7 +958,7 @@ fn arc_length(t: &[(f64, f64)], x: f64) -> Option<f64> {
 impl BodyField for SuboffFlow {
     fn relative_velocity(&self, p: &Vec3) -> Vec3 {
         match &self.grid {
-            Some(g) if g.contains(p) => self.with_sail_wake(p, g.sample(p)) * self.walls.ratio(p),
+            Some(g) if g.contains(p) => self.walled(p, g.sample(p)),
             _ => self.direct(p),
         }
     }

@@ -10,8 +10,12 @@
 //! or the momentum thickness θ of the plane wake times its span). Each wake starts with the
 //! width of the layer at the trailing edge (a smooth join with the boundary layer) and grows
 //! from a virtual origin x₀ chosen so that the far field has the similarity width
-//! `b = K (Θ x)^{1/3}` (axisymmetric, K = 1) or `b = K (θ x)^{1/2}` (plane, K = 1); these
-//! constants are order-one values of the similarity solutions, not fitted to SUBOFF data.
+//! `b = K (Θ x)^{1/3}` (axisymmetric, K = 1, an order-one value of the similarity solution) or
+//! `b = K (θ x)^{1/2}` (plane, K = [`PLANE_SPREADING`] = 0.33: the half-value width
+//! 0.275 (θ x)^{1/2} and centre-line deficit 1.71 U (θ/x)^{1/2} of the self-preserving plane
+//! wakes measured by Wygnanski, Champagne & Marasli 1986, J. Fluid Mech. 168, 31–71: 0.26–0.30
+//! and 1.6–1.8 for cylinders, plates and airfoils). Neither is fitted to SUBOFF data; the plane
+//! wake's K was 1 before, which spread the sail's wake three times too wide.
 //! The wakes follow the stream direction at their trailing edges; swirl, the hull's pressure
 //! gradient and the wakes' curvature in a turn are left out.
 
@@ -32,9 +36,16 @@ pub struct AxisymmetricWake {
     pub initial_width: f64,
 }
 
+/// Similarity constant K of the axisymmetric wake's Gaussian width, b = K (Θ x)^{1/3} far
+/// downstream: the plane wake's measured spreading carried over at the same turbulent Reynolds
+/// number u₀ L / ν_T (module docs), K³ = (3 / (2√π)) K_plane², K = 0.45.
+pub fn axisymmetric_spreading() -> f64 {
+    (1.5 / std::f64::consts::PI.sqrt() * PLANE_SPREADING * PLANE_SPREADING).cbrt()
+}
+
 impl AxisymmetricWake {
     fn virtual_origin(&self) -> f64 {
-        self.initial_width.powi(3) / self.momentum_area.max(1e-12)
+        self.initial_width.powi(3) / (axisymmetric_spreading().powi(3) * self.momentum_area.max(1e-12))
     }
 
     /// Gaussian width at distance `xi` downstream, m.
@@ -74,9 +85,13 @@ pub struct PlaneWake {
     pub span: (f64, f64),
 }
 
+/// Similarity constant K of the plane wake's Gaussian width, b = K (θ x)^{1/2} far downstream,
+/// from measured self-preserving plane wakes (module docs).
+pub const PLANE_SPREADING: f64 = 0.33;
+
 impl PlaneWake {
     fn virtual_origin(&self) -> f64 {
-        self.initial_width.powi(2) / self.momentum_thickness.max(1e-12)
+        self.initial_width.powi(2) / (PLANE_SPREADING * PLANE_SPREADING * self.momentum_thickness.max(1e-12))
     }
 
     /// Gaussian width at distance `xi` downstream, m.
@@ -173,5 +188,39 @@ mod tests {
         assert!((flux - 4.0 * 1.6e-3).abs() / (4.0 * 1.6e-3) < 1e-3, "plane wake flux {flux}");
         assert!(s.deficit(&Vec3::new(-2.0, 0.0, 0.7)) < 1e-9, "above the sail's span");
         assert!((s.width(4e4) / s.width(1e4) - 2.0).abs() < 1e-2);
+    }
+
+    #[test]
+    fn the_far_plane_wake_spreads_as_measured_ones_do() {
+        // Self-preserving plane wakes of cylinders, plates and airfoils (Wygnanski, Champagne &
+        // Marasli 1986): centre-line deficit (u₀/U)(x/θ)^½ ≈ 1.6–1.8, half-value width
+        // ≈ 0.26–0.30 (xθ)^½, θ the momentum thickness of the whole wake.
+        let theta = 2.3e-3;
+        let s = PlaneWake {
+            origin: Vec3::new(-1.293, 0.0, 0.36),
+            direction: -Vec3::x(),
+            speed: 4.0,
+            momentum_thickness: theta,
+            initial_width: 0.014,
+            span: (0.254, 0.46),
+        };
+        for xi in [20.0, 80.0] {
+            let x = xi + s.virtual_origin();
+            let centre = s.deficit(&Vec3::new(-1.293 - xi, 0.0, 0.36)) / 4.0;
+            let w0 = centre * (x / theta).sqrt();
+            // Half-value width by bisection on the sampled profile.
+            let (mut lo, mut hi) = (0.0, 10.0 * s.width(xi));
+            for _ in 0..60 {
+                let m = 0.5 * (lo + hi);
+                if s.deficit(&Vec3::new(-1.293 - xi, m, 0.36)) / 4.0 > 0.5 * centre {
+                    lo = m;
+                } else {
+                    hi = m;
+                }
+            }
+            let l0 = lo / (x * theta).sqrt();
+            assert!((1.6..=1.8).contains(&w0), "centre-line deficit constant {w0} at {xi} m");
+            assert!((0.26..=0.30).contains(&l0), "half-value width constant {l0} at {xi} m");
+        }
     }
 }

@@ -4,7 +4,8 @@
 //! grid and without the model's radius table: the exact wall distance and foot
 //! (`HullSurface`), the layer's profile fitted at the foot's arc length
 //! (`BoundaryLayerSolution::profile_at`), and the outer flow evaluated directly
-//! (`SuboffFlow::outer`). Before, the 3 cm grid interpolated across the wall (zero inside the
+//! (`SuboffFlow::outer_apart`; behind the sail the layer's and the sail wake's deficits combine
+//! as a 4-norm). Before, the 3 cm grid interpolated across the wall (zero inside the
 //! hull), and the stream 1–2 cm off the hull was about 0.2 U too slow.
 
 use towline_core::surface::Surface;
@@ -55,7 +56,13 @@ fn sampled_velocity_in_the_hull_layer_is_the_profile_times_the_outer_flow() {
                 let q = HullSurface.query(&p);
                 let profile = model.boundary_layer().profile_at(arc_length(&model, -q.closest.x).unwrap()).unwrap();
                 let ratio = profile.ratio(q.distance);
-                let reference = model.outer(&p) * ratio;
+                // Behind the sail its wake lies over the layer: the deficits along the stream
+                // (−x here) combine as a 4-norm.
+                let (outer, wake) = model.outer_apart(&p);
+                let along = (-outer.x).max(0.0);
+                let (dl, dw) = ((1.0 - ratio) * along, wake.min(along));
+                let d = if wake > 0.0 && ratio > 0.0 { (dl.powi(4) + dw.powi(4)).powf(0.25).min(along) } else { dl };
+                let reference = outer * ratio + Vec3::x() * (d - dl);
                 let sampled = model.relative_velocity(&p);
                 let e = (sampled - reference).norm() / U;
                 sum2 += e * e;
@@ -122,4 +129,35 @@ fn inside_the_vehicle_the_sampled_flow_is_at_rest() {
     for p in [Vec3::new(-2.0, 0.0, 0.25), Vec3::new(-1.1, 0.0, 0.35), Vec3::new(-2.0, 0.1, 0.0), Vec3::new(-4.0, 0.0, 0.05)] {
         assert_eq!(model.relative_velocity(&p), Vec3::zeros(), "{p:?}");
     }
+}
+
+#[test]
+fn beside_the_sail_root_the_grid_holds_the_outer_flow() {
+    // In the corner where the sail meets the hull the grid's nodes just inside the hull mirror
+    // into the sail; they are reflected once more, in the sail's side. Left at rest, they slowed
+    // the 3 cm cells along the root to about half the stream 1 cm above the hull.
+    let model = model();
+    let surface = SuboffSurface::shared(true);
+    let l = hull::LENGTH;
+    let (mut sum2, mut count, mut worst) = (0.0, 0, 0.0f64);
+    for xl in [0.22, 0.24, 0.26, 0.28] {
+        for y in [0.035, 0.04, 0.045, 0.05, 0.055, 0.06] {
+            for d in [0.005, 0.01, 0.02] {
+                let s = xl * l;
+                let r = hull::radius(s);
+                let p = Vec3::new(-s, y, (r * r - y * y).sqrt() + d);
+                if surface.query(&p).distance < 0.002 {
+                    continue;
+                }
+                let e = (model.relative_velocity(&p) - model.direct(&p)).norm() / U;
+                sum2 += e * e;
+                count += 1;
+                worst = worst.max(e);
+            }
+        }
+    }
+    let rms = (sum2 / count as f64).sqrt();
+    println!("beside the sail root: RMS {rms:.4} U, worst {worst:.4} U over {count} points");
+    assert!(count > 40, "{count} points outside the sail");
+    assert!(rms < 0.02 && worst < 0.06, "gridded against direct: RMS {rms}, worst {worst}");
 }
