@@ -917,7 +917,9 @@ fn outer_point(surface: &SuboffSurface, p: &Vec3, margin: f64) -> Option<Vec3> {
     // to half the stream).
     let mut q = *p;
     for _ in 0..CORNER_REFLECTIONS {
-        let c = surface.query(&q);
+        // Only walls within the margin can hold the image (a bounded query: most appendages'
+        // boxes are far from most nodes).
+        let c = surface.query_within(&q, margin)?;
         if !(c.distance < 0.0 && -c.distance <= margin) {
             return None;
         }
