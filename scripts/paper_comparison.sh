@@ -6,7 +6,7 @@
 # assumption amounts to that), each run to steady state. One `towline sweep` per
 # cable and case (one flow field each). Then scripts/paper_comparison_table.py makes the tables.
 #
-#     bash scripts/paper_comparison.sh [OUT]        (default out/paper-comparison; ~5 min)
+#     bash scripts/paper_comparison.sh [OUT]        (default out/paper-comparison; ~2 min)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 OUT=${1:-out/paper-comparison}
