@@ -648,10 +648,7 @@ impl SuboffFlow {
     fn walled(&self, p: &Vec3, u: Vec3) -> Vec3 {
         let ratio = self.walls.ratio(p);
         let layer = u * ratio;
-        let wake = match &self.sail_wake {
-            Some([w, j]) => w.deficit(p) + j.deficit(p),
-            None => 0.0,
-        };
+        let wake = self.sail_wake_deficit(p);
         if wake <= 0.0 || ratio <= 0.0 {
             return layer;
         }
@@ -671,21 +668,23 @@ impl SuboffFlow {
     /// along the stream): the two parts that [`BodyField::relative_velocity`] composes with the
     /// wall layers.
     pub fn outer_apart(&self, p: &Vec3) -> (Vec3, f64) {
-        let deficit = match &self.sail_wake {
+        (self.corrected(p, self.potential.velocity_fast(*p)), self.sail_wake_deficit(p))
+    }
+
+    /// The sail's wakes' deficit at `p` (its own and its junction's), m/s along the stream.
+    #[inline]
+    fn sail_wake_deficit(&self, p: &Vec3) -> f64 {
+        match &self.sail_wake {
             Some([w, j]) => w.deficit(p) + j.deficit(p),
             None => 0.0,
-        };
-        (self.corrected(p, self.potential.velocity_fast(*p)), deficit)
+        }
     }
 
     /// `u` with the sail's wake deficit taken off. The wake is 1–3 cm wide over the first metre,
     /// narrower than the grid's cells, so it is applied where the field is sampled, not gridded.
     #[inline]
     fn with_sail_wake(&self, p: &Vec3, u: Vec3) -> Vec3 {
-        match &self.sail_wake {
-            Some([w, j]) => self.minus_deficit(u, w.deficit(p) + j.deficit(p)),
-            None => u,
-        }
+        self.minus_deficit(u, self.sail_wake_deficit(p))
     }
 
     /// `u` slowed along the stream by a wake's deficit `d` (m/s), never beyond rest.
