@@ -635,7 +635,7 @@ impl SuboffFlow {
         if self.inside(p) {
             return Vec3::zeros();
         }
-        self.walled(p, self.corrected(p, self.potential.velocity_fast(*p)))
+        self.walled(p, self.unwaked(p))
     }
 
     /// The flow at `p` from `u`, the outer flow there without the sail's wake: the sail's wake
@@ -661,14 +661,21 @@ impl SuboffFlow {
     /// The outer flow at `p` (no wall layers), directly: the potential flow with the vortices,
     /// wakes and propeller.
     pub fn outer(&self, p: &Vec3) -> Vec3 {
-        self.with_sail_wake(p, self.corrected(p, self.potential.velocity_fast(*p)))
+        self.minus_deficit(self.unwaked(p), self.sail_wake_deficit(p))
+    }
+
+    /// The outer flow at `p` without the sail's wake, directly. The sail's wake is 1–3 cm wide
+    /// over its first metre, narrower than the grid's cells, so it is applied where the field is
+    /// sampled (as the wall layers are), not gridded.
+    fn unwaked(&self, p: &Vec3) -> Vec3 {
+        self.corrected(p, self.potential.velocity_fast(*p))
     }
 
     /// The outer flow at `p` without the sail's wake, and the sail wake's deficit there (m/s
     /// along the stream): the two parts that [`BodyField::relative_velocity`] composes with the
     /// wall layers.
     pub fn outer_apart(&self, p: &Vec3) -> (Vec3, f64) {
-        (self.corrected(p, self.potential.velocity_fast(*p)), self.sail_wake_deficit(p))
+        (self.unwaked(p), self.sail_wake_deficit(p))
     }
 
     /// The sail's wakes' deficit at `p` (its own and its junction's), m/s along the stream.
@@ -678,13 +685,6 @@ impl SuboffFlow {
             Some([w, j]) => w.deficit(p) + j.deficit(p),
             None => 0.0,
         }
-    }
-
-    /// `u` with the sail's wake deficit taken off. The wake is 1–3 cm wide over the first metre,
-    /// narrower than the grid's cells, so it is applied where the field is sampled, not gridded.
-    #[inline]
-    fn with_sail_wake(&self, p: &Vec3, u: Vec3) -> Vec3 {
-        self.minus_deficit(u, self.sail_wake_deficit(p))
     }
 
     /// `u` slowed along the stream by a wake's deficit `d` (m/s), never beyond rest.

@@ -10,12 +10,14 @@
 //! or the momentum thickness θ of the plane wake times its span). Each wake starts with the
 //! width of the layer at the trailing edge (a smooth join with the boundary layer) and grows
 //! from a virtual origin x₀ chosen so that the far field has the similarity width
-//! `b = K (Θ x)^{1/3}` (axisymmetric, K = 1, an order-one value of the similarity solution) or
 //! `b = K (θ x)^{1/2}` (plane, K = [`PLANE_SPREADING`] = 0.33: the half-value width
 //! 0.275 (θ x)^{1/2} and centre-line deficit 1.71 U (θ/x)^{1/2} of the self-preserving plane
 //! wakes measured by Wygnanski, Champagne & Marasli 1986, J. Fluid Mech. 168, 31–71: 0.26–0.30
-//! and 1.6–1.8 for cylinders, plates and airfoils). Neither is fitted to SUBOFF data; the plane
-//! wake's K was 1 before, which spread the sail's wake three times too wide.
+//! and 1.6–1.8 for cylinders, plates and airfoils) or `b = K (Θ x)^{1/3}` (axisymmetric,
+//! K = 0.45: the plane wake's spreading carried over at the same turbulent Reynolds number
+//! u₀ L/ν_T, a constant eddy viscosity across each section as in Tennekes & Lumley 1972 §4.2,
+//! which gives K³ = (3/(2√π)) K_plane², [`AXISYMMETRIC_SPREADING_CUBED`]). Neither is fitted to
+//! SUBOFF data; both were 1 before, which spread the wakes two to three times too wide.
 //! The wakes follow the stream direction at their trailing edges; swirl, the hull's pressure
 //! gradient and the wakes' curvature in a turn are left out.
 
@@ -36,16 +38,14 @@ pub struct AxisymmetricWake {
     pub initial_width: f64,
 }
 
-/// Similarity constant K of the axisymmetric wake's Gaussian width, b = K (Θ x)^{1/3} far
-/// downstream: the plane wake's measured spreading carried over at the same turbulent Reynolds
-/// number u₀ L / ν_T (module docs), K³ = (3 / (2√π)) K_plane², K = 0.45.
-pub fn axisymmetric_spreading() -> f64 {
-    (1.5 / std::f64::consts::PI.sqrt() * PLANE_SPREADING * PLANE_SPREADING).cbrt()
-}
+/// The cube of the similarity constant K of the axisymmetric wake's Gaussian width,
+/// b = K (Θ x)^{1/3} far downstream: the plane wake's measured spreading carried over at the same
+/// turbulent Reynolds number u₀ L / ν_T (module docs), K³ = (3 / (2√π)) K_plane² (K = 0.45).
+pub const AXISYMMETRIC_SPREADING_CUBED: f64 = 0.75 * std::f64::consts::FRAC_2_SQRT_PI * PLANE_SPREADING * PLANE_SPREADING;
 
 impl AxisymmetricWake {
     fn virtual_origin(&self) -> f64 {
-        self.initial_width.powi(3) / (axisymmetric_spreading().powi(3) * self.momentum_area.max(1e-12))
+        self.initial_width.powi(3) / (AXISYMMETRIC_SPREADING_CUBED * self.momentum_area.max(1e-12))
     }
 
     /// Gaussian width at distance `xi` downstream, m.

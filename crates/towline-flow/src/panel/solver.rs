@@ -421,14 +421,14 @@ impl PanelSolution {
         let (x, y) = patch.coordinates(q);
         let s = patch.point(x, y);
         let (_, _, normal) = patch.frame(x, y);
-        let d = (point - s).dot(&normal);
+        let offset = point - s;
+        let d = offset.dot(&normal);
         // Beyond a panel's edge (past a fin's tip or trailing edge) the normal through the
         // nearest surface point misses the point, which may lie far from the surface at a small
         // or negative normal distance: points whose offset from that surface point leaves the
         // normal by more than δ (and are not clearly behind the surface) take the field itself.
         // Without this test, points 15 cm above the rudder's trailing edge read its surface
         // velocity.
-        let offset = point - s;
         if d >= 2.0 * delta || ((offset - normal * d).norm() >= delta && d > -2.0 * delta) {
             return field(point);
         }
